@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+
+# Release unless asked otherwise (the explicit loop is what we measure).
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+
+project(pbx-cfem CXX)
+
+# The core library: every model, the mesh, the solver and the output.
+# Shared, because models register themselves in static initializers.
+set(PBX_SOURCES
+  source/cohesive/bilinear_law.cc
+  source/material/bulk_law.cc
+  source/material/neo_hookean.cc
+  source/material/saint_venant_kirchhoff.cc
+  source/material/viscoelastic.cc
+  source/mesh/crossed_mesh.cc
+  source/microstructure/microstructure.cc
+  source/microstructure/uniform.cc
+  source/microstructure/circles.cc
+  source/solver/flat_mesh.cc
+  source/solver/stable_time_step.cc
+  source/solver/simulation.cc
+  source/solver/simulation_run.cc
+  )
+add_library(pbx-core SHARED ${PBX_SOURCES})
+target_include_directories(pbx-core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(pbx-core)
+
+add_executable(pbx-cfem source/main.cc)
+deal_ii_setup_target(pbx-cfem)
+target_link_libraries(pbx-cfem pbx-core)
+
+enable_testing()
+add_subdirectory(tests)

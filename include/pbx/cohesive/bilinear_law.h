@@ -1,0 +1,199 @@
+#ifndef pbx_cohesive_bilinear_law_h
+#define pbx_cohesive_bilinear_law_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace pbx
+{
+  namespace Cohesive
+  {
+    /** Interface types (paper Table 2), from the phases on the two sides. */
+    enum InterfaceType : unsigned char
+    {
+      grain     = 0, //!< grain | grain
+      matrix    = 1, //!< binder | binder
+      interface = 2  //!< grain | binder
+    };
+
+    constexpr unsigned int n_interface_types = 3;
+
+    /** Name of an interface type as used in the prm and output columns. */
+    std::string
+    type_name(const unsigned int type);
+
+    /** The interface type between two phases (material ids 0 binder, 1 grain).
+     */
+    inline InterfaceType
+    interface_type(const unsigned int phase_a, const unsigned int phase_b)
+    {
+      if (phase_a != phase_b)
+        return interface;
+      return phase_a == 1 ? grain : matrix;
+    }
+
+    /**
+     * Parameters of the bilinear law of one interface type.
+     */
+    struct BilinearParameters
+    {
+      double critical_normal_separation;     //!< Delta_nc (m)
+      double critical_tangential_separation; //!< Delta_tc (m)
+      double maximum_traction;               //!< T_max (Pa)
+      double eta0;                           //!< initial stiffness parameter
+
+      /** Phi0 = T_max Delta_nc / 2 (J/m^2). */
+      double
+      fracture_energy() const
+      {
+        return 0.5 * maximum_traction * critical_normal_separation;
+      }
+
+      /** K0 = T_max / (eta0 Delta_nc) (Pa/m). */
+      double
+      initial_stiffness() const
+      {
+        return maximum_traction / (eta0 * critical_normal_separation);
+      }
+
+      /** Initial tangential stiffness T_max Delta_nc / (eta0 Delta_tc^2). */
+      double
+      initial_tangential_stiffness() const
+      {
+        return maximum_traction * critical_normal_separation /
+               (eta0 * critical_tangential_separation *
+                critical_tangential_separation);
+      }
+    };
+
+    /**
+     * The bilinear cohesive law of Zhai & Zhou (DESIGN.md section 4).
+     *
+     * With a = Delta_n/Delta_nc and b = Delta_t/Delta_tc, the effective
+     * separation is lambda = sqrt(a^2 + b^2) for Delta_n >= 0 and |b| for
+     * Delta_n < 0, and eta = max(eta0, lambda_max):
+     * @f{align*}{
+     *  \sigma &= T_{max}\frac{\lambda}{\eta}\frac{1-\eta}{1-\eta_0},
+     *     && \lambda \le \eta \quad\text{(elastic: loading, unloading)}\\
+     *  \sigma &= T_{max}\frac{1-\lambda}{1-\eta_0},
+     *     && \eta < \lambda < 1 \quad\text{(softening, } \lambda_{max}
+     *        := \lambda)\\
+     *  \sigma &= 0, && \lambda \ge 1\quad\text{(failed for good)}
+     * @f}
+     * T_n = (sigma/lambda) a, T_t = (sigma/lambda)(Delta_nc/Delta_tc) b, and
+     * for Delta_n < 0 before failure T_n = K0 Delta_n (compression penalty
+     * continuing the intact stiffness). sigma/lambda is evaluated without
+     * dividing by lambda on the elastic branch.
+     *
+     * Since T . dDelta = Delta_nc sigma d lambda for every path, the work
+     * per unit area splits exactly into the recoverable part (T . Delta)/2
+     * and the dissipated part Phi0 (eta - eta0)/(1 - eta0).
+     */
+    class BilinearLaw
+    {
+    public:
+      explicit BilinearLaw(const BilinearParameters &parameters);
+
+      const BilinearParameters &
+      parameters() const
+      {
+        return p;
+      }
+
+      /**
+       * Traction (Pa) at separation (@p dn, @p dt) (m). @p lambda_max is the
+       * state of the integration point and is updated.
+       */
+      inline void
+      traction(const double dn,
+               const double dt,
+               double      &lambda_max,
+               double      &tn,
+               double      &tt) const
+      {
+        if (lambda_max >= 1.)
+          {
+            tn = 0;
+            tt = 0;
+            return;
+          }
+        const double a      = dn * inv_dnc;
+        const double b      = dt * inv_dtc;
+        const double lambda = dn >= 0 ? std::sqrt(a * a + b * b) : std::abs(b);
+        const double eta    = lambda_max > p.eta0 ? lambda_max : p.eta0;
+        double       sigma_over_lambda;
+        if (lambda <= eta)
+          sigma_over_lambda =
+            p.maximum_traction * (1. - eta) / (eta * (1. - p.eta0));
+        else if (lambda < 1.)
+          {
+            lambda_max = lambda;
+            sigma_over_lambda =
+              p.maximum_traction * (1. - lambda) / (lambda * (1. - p.eta0));
+          }
+        else
+          {
+            lambda_max = lambda;
+            tn         = 0;
+            tt         = 0;
+            return;
+          }
+        tn = dn >= 0 ? sigma_over_lambda * a : k0 * dn;
+        tt = sigma_over_lambda * dnc_over_dtc * b;
+      }
+
+      /** Dissipated energy per unit area for a state lambda_max (J/m^2). */
+      inline double
+      dissipated_energy(const double lambda_max) const
+      {
+        if (lambda_max <= p.eta0)
+          return 0;
+        const double eta = lambda_max < 1. ? lambda_max : 1.;
+        return phi0 * (eta - p.eta0) / (1. - p.eta0);
+      }
+
+      /** Whether a state has failed for good. */
+      static bool
+      failed(const double lambda_max)
+      {
+        return lambda_max >= 1.;
+      }
+
+    private:
+      BilinearParameters p;
+      double             inv_dnc;
+      double             inv_dtc;
+      double             dnc_over_dtc;
+      double             k0;
+      double             phi0;
+    };
+
+
+    /**
+     * The cohesive laws of the three interface types, with their parameters
+     * (subsection "Cohesive law").
+     */
+    class CohesiveLaws
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      explicit CohesiveLaws(dealii::ParameterHandler &prm);
+
+      const BilinearLaw &
+      law(const unsigned int type) const
+      {
+        return laws[type];
+      }
+
+    private:
+      std::array<BilinearLaw, n_interface_types> laws;
+    };
+  } // namespace Cohesive
+} // namespace pbx
+
+#endif

@@ -1,0 +1,119 @@
+#ifndef pbx_microstructure_microstructure_h
+#define pbx_microstructure_microstructure_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace pbx
+{
+  namespace Microstructure
+  {
+    /** Material ids of the two phases (the cell's material_id). */
+    enum Phase : unsigned int
+    {
+      binder = 0,
+      grain  = 1
+    };
+
+    /**
+     * What a microstructure was asked to be, for comparison with what the
+     * mesh measures. NaN where a request does not apply.
+     */
+    struct Request
+    {
+      double volume_fraction = std::numeric_limits<double>::quiet_NaN();
+      double diameter_mean   = std::numeric_limits<double>::quiet_NaN();
+      double diameter_sd     = std::numeric_limits<double>::quiet_NaN();
+    };
+
+    /**
+     * A two-phase microstructure on the square [0, L]^2 (m). The mesh samples
+     * it at every triangle's centroid.
+     */
+    class Microstructure
+    {
+    public:
+      virtual ~Microstructure() = default;
+
+      /** One line saying what this microstructure is. */
+      virtual std::string
+      description() const = 0;
+
+      /** Phase at the point (x, y) (m). */
+      virtual Phase
+      phase_at(const double x, const double y) const = 0;
+
+      /**
+       * Label (0, 1, ...) of the grain containing (x, y), or -1 in the
+       * binder. Used for grain statistics; the default treats all grain as
+       * one grain.
+       */
+      virtual int
+      grain_at(const double x, const double y) const
+      {
+        return phase_at(x, y) == grain ? 0 : -1;
+      }
+
+      /** What was requested (for the statistics report). */
+      virtual Request
+      request() const
+      {
+        return {};
+      }
+    };
+
+
+    /**
+     * Registry of microstructure types, chosen by "Type" in subsection
+     * "Microstructure". A type registers itself with
+     * PBX_REGISTER_MICROSTRUCTURE at the bottom of its .cc file, declares its
+     * parameters in a subsection named after it, and is constructed from
+     * (ParameterHandler&, side length in m) inside that subsection.
+     */
+    namespace Factory
+    {
+      using Declarer = std::function<void(dealii::ParameterHandler &)>;
+      using Creator  = std::function<
+        std::unique_ptr<Microstructure>(dealii::ParameterHandler &, double)>;
+
+      bool
+      register_type(const std::string &name,
+                    const Declarer    &declarer,
+                    const Creator     &creator);
+
+      /** Declare subsection "Microstructure" with every registered type. */
+      void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      /** Create the selected microstructure for a square of side @p L (m). */
+      std::unique_ptr<Microstructure>
+      create(dealii::ParameterHandler &prm, const double side_length);
+    } // namespace Factory
+  }   // namespace Microstructure
+} // namespace pbx
+
+#define PBX_REGISTER_MICROSTRUCTURE(classname, typename_)           \
+  namespace                                                         \
+  {                                                                 \
+    const bool pbx_microstructure_registered_##classname =          \
+      pbx::Microstructure::Factory::register_type(                  \
+        typename_,                                                  \
+        [](dealii::ParameterHandler &prm) {                         \
+          prm.enter_subsection(typename_);                          \
+          classname::declare_parameters(prm);                       \
+          prm.leave_subsection();                                   \
+        },                                                          \
+        [](dealii::ParameterHandler &prm, const double side_length) \
+          -> std::unique_ptr<pbx::Microstructure::Microstructure> { \
+          prm.enter_subsection(typename_);                          \
+          auto m = std::make_unique<classname>(prm, side_length);   \
+          prm.leave_subsection();                                   \
+          return m;                                                 \
+        });                                                         \
+  }
+
+#endif

@@ -1,0 +1,86 @@
+#ifndef pbx_solver_flat_mesh_h
+#define pbx_solver_flat_mesh_h
+
+#include <deal.II/base/partitioner.h>
+#include <deal.II/dofs/dof_handler.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace pbx
+{
+  namespace Solver
+  {
+    /**
+     * The discontinuous-across-interfaces data structure of the time loop,
+     * built once from deal.II's mesh and DoF numbering (DESIGN.md section
+     * 10). Every index into a displacement-like vector is a *local* index of
+     * a LinearAlgebra::distributed::Vector (owned entries first, then
+     * ghosts), so the loops read and write plain arrays.
+     *
+     * A DG node is one vertex of one triangle; its x and y degrees of
+     * freedom are stored next to each other in the per-cell and per-face
+     * arrays.
+     */
+    struct FlatMesh
+    {
+      /** Build from a DoFHandler with FESystem(FE_SimplexDGP<2>(1), 2). */
+      void
+      build(const dealii::DoFHandler<2> &dof_handler,
+            const double                 side_length,
+            const bool                   periodic);
+
+      /** Partitioner of displacement-like vectors (owned + ghosts). */
+      std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
+
+      // ---- cells (locally owned), sorted by phase: binder first ----
+      unsigned int n_cells = 0;
+      /** Cells [phase_begin[p], phase_begin[p+1]) have phase p. */
+      std::array<unsigned int, 3> phase_begin = {{0, 0, 0}};
+      /** 6 per cell: (ux, uy) local indices of its three nodes. */
+      std::vector<unsigned int> cell_dofs;
+      /** 6 per cell: (dN_a/dX, dN_a/dY) of its three nodes (1/m). */
+      std::vector<double> cell_gradients;
+      /** Reference area (m^2). */
+      std::vector<double> cell_area;
+      /** Smallest altitude of the triangle (m). */
+      std::vector<double> cell_altitude;
+      /** 6 per cell: reference coordinates of its three nodes (m). */
+      std::vector<double> cell_vertices;
+      /** active_cell_index() of the deal.II cell, for cell data output. */
+      std::vector<unsigned int> cell_active_index;
+
+      // ---- cohesive faces computed by this process ----
+      unsigned int n_faces = 0;
+      /**
+       * 8 per face: for node pair a then b, (ux, uy) of the minus side, then
+       * (ux, uy) of the plus side.
+       */
+      std::vector<unsigned int> face_dofs;
+      /**
+       * 2 per face: X_b - X_a (m), ordered so that (-t_y, t_x) points from
+       * the minus to the plus side.
+       */
+      std::vector<double> face_tangent;
+      /** Lobatto weight of each node pair: half the reference length (m). */
+      std::vector<double> face_weight;
+      /** Interface type (Cohesive::InterfaceType). */
+      std::vector<unsigned char> face_type;
+      /** 4 per face: reference coordinates of node a and node b (m). */
+      std::vector<double> face_vertices;
+      /** Flat cell index of the minus and plus side, or -1 if not owned. */
+      std::vector<int> face_cells;
+      /** Number of faces that join the two periodic sides. */
+      unsigned int n_periodic_faces = 0;
+
+      // ---- boundary nodes ----
+      /** Local indices of dofs held at zero (bottom: x and y). */
+      std::vector<unsigned int> fixed_dofs;
+      /** Local indices of the y dofs moved by the impactor (top). */
+      std::vector<unsigned int> top_dofs;
+    };
+  } // namespace Solver
+} // namespace pbx
+
+#endif

@@ -1,0 +1,288 @@
+#ifndef pbx_solver_simulation_h
+#define pbx_solver_simulation_h
+
+#include <pbx/cohesive/bilinear_law.h>
+#include <pbx/material/bulk_law.h>
+#include <pbx/mesh/crossed_mesh.h>
+#include <pbx/microstructure/microstructure.h>
+#include <pbx/solver/flat_mesh.h>
+#include <pbx/solver/stable_time_step.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pbx
+{
+  namespace Solver
+  {
+    using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+
+    /** A phase: its density, specific heat and bulk law (subsections
+     * "Grain" and "Binder"). */
+    struct Phase
+    {
+      std::string                        name;
+      double                             density       = 0;
+      double                             specific_heat = 0;
+      std::unique_ptr<Material::BulkLaw> law;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const std::string        &name);
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm, const std::string &name);
+    };
+
+    /** Loading of DESIGN.md section 7 (subsection "Loading"). */
+    struct Loading
+    {
+      bool   confined            = true;
+      double impact_velocity     = 50;   //!< V0 (m/s)
+      double ramp_time           = 1e-6; //!< t_ramp (s)
+      double initial_temperature = 300;  //!< K
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /** Top velocity (m/s, y, negative = down) at time t. */
+      double
+      velocity(const double t) const
+      {
+        return -impact_velocity * (t < ramp_time ? t / ramp_time : 1.);
+      }
+
+      /** Top displacement (m, y) at time t. */
+      double
+      displacement(const double t) const
+      {
+        return t < ramp_time ? -impact_velocity * t * t / (2 * ramp_time) :
+                               -impact_velocity * (t - 0.5 * ramp_time);
+      }
+
+      /** Top acceleration (m/s^2, y) at time t. */
+      double
+      acceleration(const double t) const
+      {
+        return t < ramp_time ? -impact_velocity / ramp_time : 0.;
+      }
+    };
+
+    /** The energy ledger (J/m), column names of DESIGN.md section 9. */
+    struct Energies
+    {
+      double                external_work        = 0;
+      double                kinetic              = 0;
+      double                strain_energy        = 0;
+      double                cohesive_recoverable = 0;
+      std::array<double, 3> fracture             = {{0, 0, 0}};
+      double                viscous              = 0;
+      std::array<double, 3> friction             = {{0, 0, 0}};
+      double                thermal              = 0;
+
+      /** External work minus everything else. */
+      double
+      residual() const
+      {
+        return external_work - kinetic - strain_energy - cohesive_recoverable -
+               fracture[0] - fracture[1] - fracture[2] - viscous - friction[0] -
+               friction[1] - friction[2];
+      }
+    };
+
+    /** One row of the stress-strain history. */
+    struct HistoryPoint
+    {
+      double time, strain, stress;
+    };
+
+    /**
+     * An impact simulation: set-up from a parameter file, then the explicit
+     * time loop on the flat arrays of FlatMesh.
+     */
+    class Simulation
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      /** Parse and check all parameters; no computation. */
+      Simulation(dealii::ParameterHandler &prm,
+                 const MPI_Comm            comm,
+                 const std::string        &input_text = "");
+
+      ~Simulation();
+
+      /** Mesh, phases, flat arrays, masses, time step. */
+      void
+      setup();
+
+      /** The time loop with all output. */
+      void
+      run();
+
+      /** Run up to the end time without writing files (for tests). */
+      void
+      advance_to(const double end_time);
+
+      const FlatMesh &
+      flat_mesh() const
+      {
+        return mesh;
+      }
+
+      const dealii::Triangulation<2> &
+      triangulation() const
+      {
+        return tria;
+      }
+
+      /** Energies summed over all processes (collective). */
+      Energies
+      energies() const;
+
+      /** Current nominal strain and stress (collective). */
+      HistoryPoint
+      nominal_state() const;
+
+      /** Number of failed faces per interface type (collective). */
+      std::array<unsigned int, 3>
+      failed_faces() const;
+
+      double
+      time_step() const
+      {
+        return dt;
+      }
+
+      const StableTimeStep &
+      stable_time_step() const
+      {
+        return stable_step;
+      }
+
+      double
+      time() const
+      {
+        return current_time;
+      }
+
+      unsigned int
+      step_number() const
+      {
+        return n_steps;
+      }
+
+      /** Displacement (owned and ghost entries, local numbering). */
+      const Vector &
+      get_displacement() const
+      {
+        return displacement;
+      }
+
+      /** lambda_max of the two node pairs of every face of FlatMesh. */
+      const std::vector<double> &
+      face_states() const
+      {
+        return lambda_max;
+      }
+
+      const Cohesive::CohesiveLaws &
+      cohesive_laws() const
+      {
+        return *cohesive;
+      }
+
+    private:
+      /** One central-difference step of length dt. */
+      void
+      make_one_step(const bool with_energy);
+
+      /** Internal forces at the current displacement (into force). */
+      template <bool with_energy>
+      void
+      compute_forces();
+
+      void
+      print_setup_report() const;
+
+      void
+      write_history_row(std::ostream &stress_strain, std::ostream &energy);
+
+      void
+      write_fields(const unsigned int cycle);
+
+      void
+      write_cracks(const unsigned int cycle);
+
+      void
+      write_summary(const double wall_time, const bool interrupted) const;
+
+      std::vector<std::pair<double, std::string>> solution_records,
+        crack_records;
+
+      MPI_Comm                   comm;
+      dealii::ConditionalOStream pcout;
+
+      // Parameters
+      Mesh::Geometry                                  geometry;
+      Loading                                         loading;
+      std::array<Phase, 2>                            phases;
+      std::unique_ptr<Cohesive::CohesiveLaws>         cohesive;
+      std::unique_ptr<Microstructure::Microstructure> microstructure;
+      std::string                                     output_directory;
+      std::string                                     prm_text;
+      double                                          end_time;
+      std::string                                     requested_time_step;
+      double                                          safety_factor;
+      double                                          history_interval;
+      double                                          field_interval;
+      bool                                            test_mode;
+
+      // deal.II objects (set-up and output only)
+      dealii::parallel::fullydistributed::Triangulation<2> tria;
+      dealii::FESystem<2>                                  fe;
+      dealii::DoFHandler<2>                                dof_handler;
+
+      // Flat data of the time loop
+      FlatMesh       mesh;
+      StableTimeStep stable_step;
+      double         dt           = 0;
+      double         current_time = 0;
+      unsigned int   n_steps      = 0;
+
+      Vector                     displacement, velocity, force, mass;
+      std::vector<double>        inverse_mass; // owned dofs
+      std::vector<double>        F, F_old, P;  // 4 per cell
+      std::vector<double>        cell_temperature;
+      std::vector<double>        history; // per phase, contiguous
+      std::array<std::size_t, 2> history_begin = {{0, 0}};
+      std::vector<double>        stored_energy, dissipation; // per cell
+      std::vector<double>        lambda_max;                 // 2 per face
+      std::vector<double>        top_reaction;  // per top dof, at the last step
+      std::vector<double>        top_increment; // per top dof, scratch
+      std::vector<double>        cumulative_dissipation; // per cell (J/m^3)
+      std::vector<HistoryPoint>  history_points;         // rank 0
+      std::string                input_text;
+
+      // Ledger (local sums, summed over processes on demand)
+      double external_work_local        = 0;
+      double viscous_local              = 0;
+      double cohesive_recoverable_local = 0;
+    };
+  } // namespace Solver
+} // namespace pbx
+
+#endif

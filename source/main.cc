@@ -1,0 +1,112 @@
+// pbx-cfem: cohesive finite element simulation of the impact response of
+// polymer-bonded explosives at the scale of their microstructure.
+//
+//   pbx-cfem FILE.prm              run the scene
+//   pbx-cfem --validate FILE.prm   check the file and exit
+//   pbx-cfem --print-parameters    print every parameter with its doc
+
+#include <pbx/solver/simulation.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+  void
+  print_usage()
+  {
+    std::cerr << "Usage: pbx-cfem FILE.prm\n"
+              << "       pbx-cfem --validate FILE.prm\n"
+              << "       pbx-cfem --print-parameters\n";
+  }
+
+  std::string
+  read_file(const std::string &name)
+  {
+    std::ifstream in(name);
+    AssertThrow(in,
+                dealii::ExcMessage("Cannot open the parameter file <" + name +
+                                   ">."));
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const bool                               root =
+    dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  std::string stage = "reading the parameters";
+  try
+    {
+      dealii::ParameterHandler prm;
+      pbx::Solver::Simulation::declare_parameters(prm);
+
+      const std::vector<std::string> args(argv + 1, argv + argc);
+      if (args.size() == 1 && args[0] == "--print-parameters")
+        {
+          if (root)
+            prm.print_parameters(std::cout, dealii::ParameterHandler::Text);
+          return 0;
+        }
+      const bool validate = args.size() == 2 && args[0] == "--validate";
+      if (!validate && (args.size() != 1 || args[0].rfind("--", 0) == 0))
+        {
+          if (root)
+            print_usage();
+          return 2;
+        }
+      const std::string file = args.back();
+      const std::string text = read_file(file);
+      stage                  = "parsing " + file;
+      std::istringstream input(text);
+      prm.parse_input(input, file);
+      stage = "checking " + file;
+      pbx::Solver::Simulation simulation(prm, MPI_COMM_WORLD, text);
+      if (validate)
+        {
+          if (root)
+            std::cout << file << ": OK" << std::endl;
+          return 0;
+        }
+      stage = "setting up " + file;
+      simulation.setup();
+      stage = "running " + file;
+      simulation.run();
+    }
+  catch (dealii::ExceptionBase &exc)
+    {
+      // The message alone: what the input problem is, no stack trace.
+      if (root)
+        {
+          std::cerr << "\nError while " << stage << ":\n";
+          exc.print_info(std::cerr);
+          std::cerr << "Aborting!" << std::endl;
+        }
+      return 1;
+    }
+  catch (std::exception &exc)
+    {
+      if (root)
+        std::cerr << "\nError while " << stage << ":\n"
+                  << exc.what() << "\nAborting!" << std::endl;
+      return 1;
+    }
+  catch (...)
+    {
+      if (root)
+        std::cerr << "\nUnknown error while " << stage << ". Aborting!"
+                  << std::endl;
+      return 1;
+    }
+  return 0;
+}

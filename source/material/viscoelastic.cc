@@ -1,0 +1,667 @@
+#include <pbx/material/viscoelastic.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+namespace pbx
+{
+  namespace Material
+  {
+    namespace
+    {
+      const std::string law_name = "viscoelastic";
+
+      // DESIGN.md section 3: Estane, 22 Prony terms at T0 = 292 K.
+      const char *default_moduli =
+        "4.1687e3, 7.4131e3, 1.5849e4, 3.8019e4, 6.7608e4, 8.9125e4, "
+        "1.1561e5, 1.4223e5, 1.6218e5, 2.2182e5, 4.7534e5, 2.6182e6, "
+        "1.2882e7, 5.2481e7, 2.2387e8, 4.3652e8, 4.5709e8, 3.4674e8, "
+        "2.5119e8, 1.7783e8, 1.1749e8, 7.5858e7";
+
+      std::string
+      default_times()
+      {
+        // tau_i = 1.5 10^(8 - i) s, i = 1..22.
+        std::string result;
+        for (int i = 1; i <= 22; ++i)
+          result +=
+            (i > 1 ? ", " : "") + std::string("1.5e") + std::to_string(8 - i);
+        return result;
+      }
+
+      std::string
+      to_string(const double x)
+      {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      }
+
+      std::vector<double>
+      parse_list(const std::string &text, const std::string &entry)
+      {
+        std::vector<double> result;
+        for (const std::string &item :
+             dealii::Utilities::split_string_list(text, ','))
+          {
+            try
+              {
+                result.push_back(dealii::Utilities::string_to_double(item));
+              }
+            catch (...)
+              {
+                AssertThrow(false,
+                            dealii::ExcMessage("Bulk law " + law_name +
+                                               ", entry '" + entry + "': <" +
+                                               item + "> is not a number."));
+              }
+          }
+        return result;
+      }
+
+      /** |s|^2 = s:s of a deviator stored as (m, d, q). */
+      inline double
+      norm_square(const double m, const double d, const double q)
+      {
+        return 6. * m * m + 2. * (d * d + q * q);
+      }
+
+      /** P = tau F^{-T}, in-plane, tau = (xx, yy, xy). */
+      inline void
+      first_piola(const double *F,
+                  const double  txx,
+                  const double  tyy,
+                  const double  txy,
+                  double       *P)
+      {
+        const double inv_J = 1. / (F[0] * F[3] - F[1] * F[2]);
+        P[0]               = (txx * F[3] - txy * F[1]) * inv_J;
+        P[1]               = (txy * F[0] - txx * F[2]) * inv_J;
+        P[2]               = (txy * F[3] - tyy * F[1]) * inv_J;
+        P[3]               = (tyy * F[0] - txy * F[2]) * inv_J;
+      }
+    } // namespace
+
+
+
+    Viscoelastic::Parameters
+    Viscoelastic::default_parameters()
+    {
+      Parameters p;
+      p.moduli           = parse_list(default_moduli, "Prony moduli");
+      p.relaxation_times = parse_list(default_times(), "Relaxation times");
+      return p;
+    }
+
+
+
+    Viscoelastic::Viscoelastic(const Parameters &parameters)
+      : parameters(parameters)
+    {
+      check_and_prepare();
+    }
+
+
+
+    Viscoelastic::Viscoelastic(dealii::ParameterHandler &prm)
+    {
+      parameters.moduli = parse_list(prm.get("Prony moduli"), "Prony moduli");
+      parameters.relaxation_times =
+        parse_list(prm.get("Relaxation times"), "Relaxation times");
+      parameters.long_term_modulus = prm.get_double("Long-term shear modulus");
+      parameters.bulk_modulus      = prm.get_double("Bulk modulus");
+      parameters.C1                = prm.get_double("WLF C1");
+      parameters.C2                = prm.get_double("WLF C2");
+      parameters.reference_temperature =
+        prm.get_double("WLF reference temperature");
+      parameters.fold = prm.get_bool("Fold fast branches");
+      check_and_prepare();
+    }
+
+
+
+    void
+    Viscoelastic::declare_parameters(dealii::ParameterHandler &prm,
+                                     const std::string        &phase)
+    {
+      // The same defaults serve either phase: the law is the binder's.
+      (void)phase;
+      prm.declare_entry(
+        "Prony moduli",
+        default_moduli,
+        dealii::Patterns::List(dealii::Patterns::Double(), 1, max_n_branches),
+        "Shear moduli G_i of the Prony branches, comma separated, each "
+        "positive; as many as 'Relaxation times'. Units: Pa.");
+      prm.declare_entry(
+        "Relaxation times",
+        default_times(),
+        dealii::Patterns::List(dealii::Patterns::Double(), 1, max_n_branches),
+        "Relaxation times tau_i of the Prony branches at the WLF reference "
+        "temperature, comma separated, each positive; as many as 'Prony "
+        "moduli'. Units: s.");
+      prm.declare_entry("Long-term shear modulus",
+                        "0",
+                        dealii::Patterns::Double(),
+                        "Fully relaxed shear modulus G_inf (zero or "
+                        "positive). Units: Pa.");
+      prm.declare_entry("Bulk modulus",
+                        "3.65e9",
+                        dealii::Patterns::Double(),
+                        "Bulk modulus K of the hydrostatic part (positive). "
+                        "Units: Pa.");
+      prm.declare_entry("WLF C1",
+                        "6.5",
+                        dealii::Patterns::Double(),
+                        "WLF constant C1 in log10 A_T = -C1 (T - T0)/(C2 + "
+                        "T - T0) (positive). Units: dimensionless.");
+      prm.declare_entry("WLF C2",
+                        "120",
+                        dealii::Patterns::Double(),
+                        "WLF constant C2 (positive); temperatures at or "
+                        "below T0 - C2 + 10 K are refused. Units: K.");
+      prm.declare_entry("WLF reference temperature",
+                        "292",
+                        dealii::Patterns::Double(),
+                        "WLF reference temperature T0 at which the "
+                        "relaxation times are given (positive). Units: K.");
+      prm.declare_entry(
+        "Fold fast branches",
+        "true",
+        dealii::Patterns::Bool(),
+        "Evaluate branches whose shifted relaxation time is below 1/40 of "
+        "the time step together, in closed form (exact to round-off). "
+        "Units: none (true/false).");
+    }
+
+
+
+    void
+    Viscoelastic::check_and_prepare()
+    {
+      const std::string where = "Bulk law " + law_name + ", entry ";
+      const auto       &G     = parameters.moduli;
+      const auto       &tau   = parameters.relaxation_times;
+      AssertThrow(G.size() == tau.size(),
+                  dealii::ExcMessage(
+                    where + "'Prony moduli' has " + std::to_string(G.size()) +
+                    " values but 'Relaxation times' has " +
+                    std::to_string(tau.size()) +
+                    "; the two lists must have equal lengths."));
+      AssertThrow(!G.empty() && G.size() <= max_n_branches,
+                  dealii::ExcMessage(
+                    where + "'Prony moduli': need between 1 and " +
+                    std::to_string(max_n_branches) + " branches."));
+      for (unsigned int i = 0; i < G.size(); ++i)
+        {
+          AssertThrow(G[i] > 0 && std::isfinite(G[i]),
+                      dealii::ExcMessage(where + "'Prony moduli': value " +
+                                         std::to_string(i + 1) + " (" +
+                                         to_string(G[i]) +
+                                         ") is not a positive modulus (Pa)."));
+          AssertThrow(tau[i] > 0 && std::isfinite(tau[i]),
+                      dealii::ExcMessage(where + "'Relaxation times': value " +
+                                         std::to_string(i + 1) + " (" +
+                                         to_string(tau[i]) +
+                                         ") is not a positive time (s)."));
+        }
+      AssertThrow(parameters.long_term_modulus >= 0 &&
+                    std::isfinite(parameters.long_term_modulus),
+                  dealii::ExcMessage(where + "'Long-term shear modulus' (" +
+                                     to_string(parameters.long_term_modulus) +
+                                     ") must be zero or positive (Pa)."));
+      AssertThrow(parameters.bulk_modulus > 0 &&
+                    std::isfinite(parameters.bulk_modulus),
+                  dealii::ExcMessage(where + "'Bulk modulus' (" +
+                                     to_string(parameters.bulk_modulus) +
+                                     ") must be positive (Pa)."));
+      AssertThrow(parameters.C1 > 0 && std::isfinite(parameters.C1),
+                  dealii::ExcMessage(where + "'WLF C1' (" +
+                                     to_string(parameters.C1) +
+                                     ") must be positive."));
+      AssertThrow(parameters.C2 > 0 && std::isfinite(parameters.C2),
+                  dealii::ExcMessage(where + "'WLF C2' (" +
+                                     to_string(parameters.C2) +
+                                     ") must be positive (K)."));
+      AssertThrow(parameters.reference_temperature > 0 &&
+                    std::isfinite(parameters.reference_temperature),
+                  dealii::ExcMessage(
+                    where + "'WLF reference temperature' (" +
+                    to_string(parameters.reference_temperature) +
+                    ") must be positive (K)."));
+
+      // Sort the branches by decreasing relaxation time: the branches a
+      // step folds are then always the last ones.
+      n_branches = G.size();
+      std::vector<unsigned int> order(n_branches);
+      std::iota(order.begin(), order.end(), 0u);
+      std::stable_sort(order.begin(),
+                       order.end(),
+                       [&](const unsigned int a, const unsigned int b) {
+                         return tau[a] > tau[b];
+                       });
+      std::vector<double> sorted_G(n_branches), sorted_tau(n_branches);
+      for (unsigned int i = 0; i < n_branches; ++i)
+        {
+          sorted_G[i]   = G[order[i]];
+          sorted_tau[i] = tau[order[i]];
+        }
+      parameters.moduli           = sorted_G;
+      parameters.relaxation_times = sorted_tau;
+
+      instantaneous_shear_modulus =
+        std::accumulate(sorted_G.begin(),
+                        sorted_G.end(),
+                        parameters.long_term_modulus);
+
+      inverse_times.resize(n_branches);
+      two_moduli.resize(n_branches);
+      inverse_four_moduli.resize(n_branches);
+      fold_viscosity.assign(n_branches + 1, 0.);
+      fold_energy.assign(n_branches + 1, 0.);
+      for (unsigned int i = 0; i < n_branches; ++i)
+        {
+          inverse_times[i]       = 1. / sorted_tau[i];
+          two_moduli[i]          = 2. * sorted_G[i];
+          inverse_four_moduli[i] = 0.25 / sorted_G[i];
+        }
+      for (unsigned int i = n_branches; i-- > 0;)
+        {
+          fold_viscosity[i] =
+            fold_viscosity[i + 1] + sorted_G[i] * sorted_tau[i];
+          fold_energy[i] =
+            fold_energy[i + 1] + sorted_G[i] * sorted_tau[i] * sorted_tau[i];
+        }
+    }
+
+
+
+    std::string
+    Viscoelastic::name() const
+    {
+      return law_name;
+    }
+
+
+
+    double
+    Viscoelastic::dilatational_modulus() const
+    {
+      return parameters.bulk_modulus + 4. / 3. * instantaneous_shear_modulus;
+    }
+
+
+
+    double
+    Viscoelastic::youngs_modulus() const
+    {
+      const double K = parameters.bulk_modulus;
+      const double G = instantaneous_shear_modulus;
+      return 9. * K * G / (3. * K + G);
+    }
+
+
+
+    double
+    Viscoelastic::shear_modulus() const
+    {
+      return instantaneous_shear_modulus;
+    }
+
+
+
+    unsigned int
+    Viscoelastic::n_history_values() const
+    {
+      return branch_index + 3 * n_branches;
+    }
+
+
+
+    void
+    Viscoelastic::initialize_history(double *history) const
+    {
+      std::fill(history, history + n_history_values(), 0.);
+      history[n_active_index] = n_branches;
+    }
+
+
+
+    const Viscoelastic::Parameters &
+    Viscoelastic::get_parameters() const
+    {
+      return parameters;
+    }
+
+
+
+    double
+    Viscoelastic::lowest_temperature() const
+    {
+      return parameters.reference_temperature - parameters.C2 + 10.;
+    }
+
+
+
+    double
+    Viscoelastic::shift_factor(const double temperature) const
+    {
+      if (!(temperature > lowest_temperature()))
+        {
+          AssertThrow(false,
+                      dealii::ExcMessage(
+                        "Bulk law " + law_name + ": binder temperature " +
+                        to_string(temperature) +
+                        " K is at or below the WLF limit T0 - C2 + 10 K = " +
+                        to_string(lowest_temperature()) + " K (T0 = " +
+                        to_string(parameters.reference_temperature) +
+                        " K, C2 = " + to_string(parameters.C2) +
+                        " K; the shift factor is singular at T0 - C2)."));
+        }
+      const double dT = temperature - parameters.reference_temperature;
+      return std::exp(-std::log(10.) * parameters.C1 * dT /
+                      (parameters.C2 + dT));
+    }
+
+
+
+    double
+    Viscoelastic::relaxation_modulus(const double time,
+                                     const double temperature) const
+    {
+      const double A = shift_factor(temperature);
+      double       G = parameters.long_term_modulus;
+      for (unsigned int i = 0; i < n_branches; ++i)
+        G += parameters.moduli[i] * std::exp(-time * inverse_times[i] / A);
+      return G;
+    }
+
+
+
+    void
+    Viscoelastic::kirchhoff_stress(const double *h, double *tau) const
+    {
+      const unsigned int k =
+        std::min(n_branches, static_cast<unsigned int>(h[n_active_index]));
+      double m = h[long_term_index], d = h[long_term_index + 1],
+             q          = h[long_term_index + 2];
+      const double fold = 2. * fold_viscosity[k];
+      m += fold * h[rate_index];
+      d += fold * h[rate_index + 1];
+      q += fold * h[rate_index + 2];
+      for (unsigned int i = 0; i < k; ++i)
+        {
+          const double *s = h + branch_index + 3 * i;
+          m += s[0];
+          d += s[1];
+          q += s[2];
+        }
+      tau[0] = h[hydrostatic_index] + m + d;
+      tau[1] = h[hydrostatic_index] + m - d;
+      tau[2] = q;
+      tau[3] = h[hydrostatic_index] - 2. * m;
+    }
+
+
+
+    double
+    Viscoelastic::stored_energy(const double *h) const
+    {
+      const unsigned int k   = static_cast<unsigned int>(h[n_active_index]);
+      double             psi = h[hydrostatic_index] * h[hydrostatic_index] /
+                   (2. * parameters.bulk_modulus);
+      if (parameters.long_term_modulus > 0)
+        psi += norm_square(h[long_term_index],
+                           h[long_term_index + 1],
+                           h[long_term_index + 2]) /
+               (4. * parameters.long_term_modulus);
+      psi += fold_energy[k] *
+             norm_square(h[rate_index], h[rate_index + 1], h[rate_index + 2]);
+      for (unsigned int i = 0; i < k; ++i)
+        {
+          const double *s = h + branch_index + 3 * i;
+          psi += norm_square(s[0], s[1], s[2]) * inverse_four_moduli[i];
+        }
+      return psi;
+    }
+
+
+
+    double
+    Viscoelastic::accumulated_dissipation(const double *history)
+    {
+      return history[dissipation_index];
+    }
+
+
+
+    void
+    Viscoelastic::update(const double time_step, const CellBatch &batch) const
+    {
+      AssertThrow(time_step > 0,
+                  dealii::ExcMessage("Bulk law " + law_name +
+                                     ": the time step must be positive."));
+      const unsigned int  N              = n_branches;
+      const unsigned int  n_values       = n_history_values();
+      const double        K              = parameters.bulk_modulus;
+      const double        G_inf          = parameters.long_term_modulus;
+      const double        two_G_inf      = 2. * G_inf;
+      const double        inv_four_G_inf = G_inf > 0 ? 0.25 / G_inf : 0.;
+      const double        inv_two_K      = 0.5 / K;
+      const double *const times          = parameters.relaxation_times.data();
+
+      // Step coefficients, recomputed only when the temperature changes from
+      // one cell to the next.
+      double gamma[max_n_branches];
+      double stiffness[max_n_branches]; // 2 G_i (1 - alpha_i)
+      double cached_temperature   = std::numeric_limits<double>::quiet_NaN();
+      double inverse_reduced_step = 0;
+      unsigned int n_active       = N;
+
+      for (std::size_t c = 0; c < batch.n_cells; ++c)
+        {
+          const double  T  = batch.temperature[c];
+          const double *F  = batch.F + 4 * c;
+          const double *F0 = batch.F_old + 4 * c;
+          double       *h  = batch.history + n_values * c;
+
+          if (!(T == cached_temperature))
+            {
+              const double reduced_step = time_step / shift_factor(T);
+              inverse_reduced_step      = 1. / reduced_step;
+              n_active                  = N;
+              for (unsigned int i = 0; i < N; ++i)
+                {
+                  const double x = reduced_step * inverse_times[i];
+                  if (parameters.fold && x > fold_threshold)
+                    {
+                      n_active = i;
+                      break;
+                    }
+                  // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without
+                  // cancellation for small x.
+                  double one_minus_gamma;
+                  if (x < 0.5)
+                    {
+                      const double em = std::expm1(-x);
+                      gamma[i]        = 1. + em;
+                      one_minus_gamma = -em;
+                    }
+                  else
+                    {
+                      gamma[i]        = std::exp(-x);
+                      one_minus_gamma = 1. - gamma[i];
+                    }
+                  stiffness[i] = two_moduli[i] * one_minus_gamma / x;
+                }
+              cached_temperature = T;
+            }
+
+          // Kinematics: L dt = (F - F0) Fm^{-1}, Fm = (F + F0)/2.
+          const double Fm0 = 0.5 * (F[0] + F0[0]), Fm1 = 0.5 * (F[1] + F0[1]),
+                       Fm2 = 0.5 * (F[2] + F0[2]), Fm3 = 0.5 * (F[3] + F0[3]);
+          const double Jm = Fm0 * Fm3 - Fm1 * Fm2;
+          const double J  = F[0] * F[3] - F[1] * F[2];
+          if (!(Jm > 0 && J > 0))
+            {
+              AssertThrow(false,
+                          dealii::ExcMessage(
+                            "Bulk law " + law_name +
+                            ": a binder cell is inverted (det F = " +
+                            to_string(J) + ")."));
+            }
+          const double inv_Jm = 1. / Jm;
+          const double dF0 = F[0] - F0[0], dF1 = F[1] - F0[1],
+                       dF2 = F[2] - F0[2], dF3 = F[3] - F0[3];
+          const double L0 = (dF0 * Fm3 - dF1 * Fm2) * inv_Jm;
+          const double L1 = (dF1 * Fm0 - dF0 * Fm1) * inv_Jm;
+          const double L2 = (dF2 * Fm3 - dF3 * Fm2) * inv_Jm;
+          const double L3 = (dF3 * Fm0 - dF2 * Fm1) * inv_Jm;
+
+          // D dt and its deviator as (m, d, q); the trace.
+          const double trace = L0 + L3;
+          const double em    = trace * (1. / 6.);
+          const double ed    = 0.5 * (L0 - L3);
+          const double eq    = 0.5 * (L1 + L2);
+
+          // Hughes-Winget rotation Q = (I - W dt/2)^{-1}(I + W dt/2): a
+          // rotation by phi with tan(phi/2) = W_xy dt/2; a symmetric
+          // tensor's (d, q) turn by 2 phi.
+          const double half_w  = 0.25 * (L1 - L2);
+          const double inv_n   = 1. / (1. + half_w * half_w);
+          const double cos_phi = (1. - half_w * half_w) * inv_n;
+          const double sin_phi = 2. * half_w * inv_n;
+          const double C       = cos_phi * cos_phi - sin_phi * sin_phi;
+          const double S       = 2. * cos_phi * sin_phi;
+
+          // Old and new state; psi_old and psi collect the deviatoric stored
+          // energy.
+          const double tau_H_old = h[hydrostatic_index];
+          const double tau_H     = tau_H_old + K * trace;
+          double       psi_old   = 0;
+          double       psi       = 0;
+
+          double m_old = 0, d_old = 0, q_old = 0;
+          double m = 0, d = 0, q = 0;
+          if (G_inf > 0)
+            {
+              double *si = h + long_term_index;
+              m_old      = si[0];
+              d_old      = si[1];
+              q_old      = si[2];
+              psi_old += norm_square(m_old, d_old, q_old) * inv_four_G_inf;
+              si[0] = m_old + two_G_inf * em;
+              si[1] = C * d_old + S * q_old + two_G_inf * ed;
+              si[2] = C * q_old - S * d_old + two_G_inf * eq;
+              m     = si[0];
+              d     = si[1];
+              q     = si[2];
+              psi += norm_square(m, d, q) * inv_four_G_inf;
+            }
+
+          // Folded branches of the last step.
+          const unsigned int k_old =
+            std::min(N, static_cast<unsigned int>(h[n_active_index]));
+          const double rm_old = h[rate_index], rd_old = h[rate_index + 1],
+                       rq_old = h[rate_index + 2];
+          {
+            const double f = 2. * fold_viscosity[k_old];
+            m_old += f * rm_old;
+            d_old += f * rd_old;
+            q_old += f * rq_old;
+            psi_old += fold_energy[k_old] * norm_square(rm_old, rd_old, rq_old);
+          }
+
+          // Branches integrated one by one.
+          for (unsigned int i = 0; i < n_active; ++i)
+            {
+              double *si = h + branch_index + 3 * i;
+              double  sm, sd, sq;
+              if (i < k_old)
+                {
+                  sm = si[0];
+                  sd = si[1];
+                  sq = si[2];
+                  m_old += sm;
+                  d_old += sd;
+                  q_old += sq;
+                  psi_old += norm_square(sm, sd, sq) * inverse_four_moduli[i];
+                }
+              else
+                {
+                  // Folded in the last step: its exact stress.
+                  const double f = two_moduli[i] * times[i];
+                  sm             = f * rm_old;
+                  sd             = f * rd_old;
+                  sq             = f * rq_old;
+                }
+              const double g = gamma[i], b = stiffness[i];
+              sm             = g * sm + b * em;
+              const double r = C * sd + S * sq;
+              sq             = g * (C * sq - S * sd) + b * eq;
+              sd             = g * r + b * ed;
+              si[0]          = sm;
+              si[1]          = sd;
+              si[2]          = sq;
+              m += sm;
+              d += sd;
+              q += sq;
+              psi += norm_square(sm, sd, sq) * inverse_four_moduli[i];
+            }
+          // Branches stored one by one in the last step, folded now.
+          for (unsigned int i = n_active; i < k_old; ++i)
+            {
+              const double *si = h + branch_index + 3 * i;
+              m_old += si[0];
+              d_old += si[1];
+              q_old += si[2];
+              psi_old +=
+                norm_square(si[0], si[1], si[2]) * inverse_four_moduli[i];
+            }
+
+          // Folded branches of this step: s_i = 2 G_i tau_i dev(D dt)/dxi.
+          {
+            const double rm = em * inverse_reduced_step,
+                         rd = ed * inverse_reduced_step,
+                         rq = eq * inverse_reduced_step;
+            const double f  = 2. * fold_viscosity[n_active];
+            m += f * rm;
+            d += f * rd;
+            q += f * rq;
+            psi += fold_energy[n_active] * norm_square(rm, rd, rq);
+            h[rate_index]     = rm;
+            h[rate_index + 1] = rd;
+            h[rate_index + 2] = rq;
+            h[n_active_index] = n_active;
+          }
+          h[hydrostatic_index] = tau_H;
+
+          // Work of the step, tau_mid : D dt with tau_mid the mean of the
+          // rotated old and the new stress. Its hydrostatic part equals the
+          // change of (tau^H)^2/(2K) exactly and is left out of both.
+          const double m_rot = m_old;
+          const double d_rot = C * d_old + S * q_old;
+          const double q_rot = C * q_old - S * d_old;
+          const double work =
+            3. * (m_rot + m) * em + (d_rot + d) * ed + (q_rot + q) * eq;
+          const double psi_deviatoric = psi;
+          psi += tau_H * tau_H * inv_two_K;
+          first_piola(F, tau_H + m + d, tau_H + m - d, q, batch.P + 4 * c);
+          const double dissipation = work - (psi_deviatoric - psi_old);
+          h[dissipation_index] += dissipation;
+          if (batch.stored_energy != nullptr)
+            batch.stored_energy[c] = psi;
+          if (batch.dissipation != nullptr)
+            batch.dissipation[c] = dissipation;
+        }
+    }
+
+    PBX_REGISTER_BULK_LAW(Viscoelastic, "viscoelastic")
+  } // namespace Material
+} // namespace pbx

@@ -1,0 +1,216 @@
+#include <pbx/cohesive/bilinear_law.h>
+#include <pbx/mesh/crossed_mesh.h>
+#include <pbx/solver/flat_mesh.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pbx
+{
+  namespace Solver
+  {
+    namespace
+    {
+      using CellIterator = dealii::DoFHandler<2>::active_cell_iterator;
+
+      /** Local (x, y) vector indices of the three nodes of a cell. */
+      std::array<unsigned int, 6>
+      node_dofs(const CellIterator                           &cell,
+                const dealii::Utilities::MPI::Partitioner    &partitioner,
+                std::vector<dealii::types::global_dof_index> &scratch)
+      {
+        const auto &fe = cell->get_fe();
+        cell->get_dof_indices(scratch);
+        std::array<unsigned int, 6> result;
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          {
+            const auto ci = fe.system_to_component_index(i);
+            result[2 * ci.second + ci.first] =
+              partitioner.global_to_local(scratch[i]);
+          }
+        return result;
+      }
+
+      /** Cell-local vertex of @p cell at @p p, allowing a shift by +-L in x. */
+      unsigned int
+      matching_vertex(const CellIterator     &cell,
+                      const dealii::Point<2> &p,
+                      const double            side_length,
+                      const double            tolerance)
+      {
+        for (const unsigned int v : cell->vertex_indices())
+          {
+            const dealii::Point<2> q  = cell->vertex(v);
+            const double           dx = std::abs(q[0] - p[0]);
+            if (std::abs(q[1] - p[1]) < tolerance &&
+                (dx < tolerance || std::abs(dx - side_length) < tolerance))
+              return v;
+          }
+        AssertThrow(false,
+                    dealii::ExcMessage("Internal error: the two sides of a "
+                                       "face have no matching node."));
+        return 0;
+      }
+    } // namespace
+
+
+    void
+    FlatMesh::build(const dealii::DoFHandler<2> &dof_handler,
+                    const double                 side_length,
+                    const bool                   periodic)
+    {
+      (void)periodic;
+      dealii::IndexSet relevant;
+      dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+      partitioner = std::make_shared<dealii::Utilities::MPI::Partitioner>(
+        dof_handler.locally_owned_dofs(),
+        relevant,
+        dof_handler.get_communicator());
+
+      std::vector<dealii::types::global_dof_index> scratch(
+        dof_handler.get_fe().n_dofs_per_cell());
+
+      // Cells, binder (material id 0) first, then grain.
+      std::vector<CellIterator> owned;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          owned.push_back(cell);
+      std::stable_sort(owned.begin(),
+                       owned.end(),
+                       [](const CellIterator &a, const CellIterator &b) {
+                         return a->material_id() < b->material_id();
+                       });
+      n_cells = owned.size();
+      std::map<dealii::CellId, unsigned int> flat_index;
+      phase_begin = {{0, 0, n_cells}};
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          const auto &cell       = owned[c];
+          flat_index[cell->id()] = c;
+          if (cell->material_id() == 0)
+            ++phase_begin[1];
+          const auto dofs = node_dofs(cell, *partitioner, scratch);
+          cell_dofs.insert(cell_dofs.end(), dofs.begin(), dofs.end());
+
+          // Gradients of the linear shape functions of the reference
+          // triangle: grad N_a = perp(X_c - X_b) / (2 A) for (a, b, c) cyclic.
+          const dealii::Point<2> X[3] = {cell->vertex(0),
+                                         cell->vertex(1),
+                                         cell->vertex(2)};
+          const double two_area = (X[1][0] - X[0][0]) * (X[2][1] - X[0][1]) -
+                                  (X[2][0] - X[0][0]) * (X[1][1] - X[0][1]);
+          AssertThrow(two_area > 0,
+                      dealii::ExcMessage("Internal error: a triangle is not "
+                                         "counter-clockwise."));
+          double longest = 0;
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              const dealii::Point<2> &Xb = X[(a + 1) % 3], &Xc = X[(a + 2) % 3];
+              cell_gradients.push_back((Xb[1] - Xc[1]) / two_area);
+              cell_gradients.push_back((Xc[0] - Xb[0]) / two_area);
+              cell_vertices.push_back(X[a][0]);
+              cell_vertices.push_back(X[a][1]);
+              longest = std::max(longest, Xb.distance(Xc));
+            }
+          cell_area.push_back(0.5 * two_area);
+          cell_altitude.push_back(two_area / longest);
+          cell_active_index.push_back(cell->active_cell_index());
+        }
+
+      // Faces: every interior and periodic face, computed by the side with
+      // the smaller CellId (a partition-independent rule), when that side is
+      // owned here.
+      const double tolerance =
+        1e-6 *
+        std::sqrt(cell_area.empty() ? side_length * side_length : cell_area[0]);
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          const auto &cell = owned[c];
+          for (const unsigned int f : cell->face_indices())
+            {
+              CellIterator neighbor;
+              bool         is_periodic = false;
+              if (!cell->at_boundary(f))
+                neighbor = cell->neighbor(f);
+              else if (cell->has_periodic_neighbor(f))
+                {
+                  neighbor    = cell->periodic_neighbor(f);
+                  is_periodic = true;
+                }
+              else
+                {
+                  // Loaded boundaries.
+                  const auto id = cell->face(f)->boundary_id();
+                  if (id != Mesh::bottom && id != Mesh::top)
+                    continue;
+                  for (const unsigned int v : {0u, 1u})
+                    {
+                      const unsigned int cv =
+                        matching_vertex(cell,
+                                        cell->face(f)->vertex(v),
+                                        side_length,
+                                        tolerance);
+                      const unsigned int *d = &cell_dofs[6 * c + 2 * cv];
+                      if (id == Mesh::bottom)
+                        {
+                          fixed_dofs.push_back(d[0]);
+                          fixed_dofs.push_back(d[1]);
+                        }
+                      else
+                        top_dofs.push_back(d[1]);
+                    }
+                  continue;
+                }
+              if (!(cell->id() < neighbor->id()))
+                continue;
+
+              const auto ndofs    = node_dofs(neighbor, *partitioner, scratch);
+              dealii::Point<2> Xa = cell->face(f)->vertex(0),
+                               Xb = cell->face(f)->vertex(1);
+              // Orient so that perp(X_b - X_a) points out of the minus cell.
+              const dealii::Tensor<1, 2> outward =
+                cell->face(f)->center() - cell->center();
+              if (-(Xb[1] - Xa[1]) * outward[0] + (Xb[0] - Xa[0]) * outward[1] <
+                  0)
+                std::swap(Xa, Xb);
+              for (const dealii::Point<2> &X : {Xa, Xb})
+                {
+                  const unsigned int vm =
+                    matching_vertex(cell, X, side_length, tolerance);
+                  const unsigned int vp =
+                    matching_vertex(neighbor, X, side_length, tolerance);
+                  face_dofs.push_back(cell_dofs[6 * c + 2 * vm]);
+                  face_dofs.push_back(cell_dofs[6 * c + 2 * vm + 1]);
+                  face_dofs.push_back(ndofs[2 * vp]);
+                  face_dofs.push_back(ndofs[2 * vp + 1]);
+                  face_vertices.push_back(X[0]);
+                  face_vertices.push_back(X[1]);
+                }
+              face_tangent.push_back(Xb[0] - Xa[0]);
+              face_tangent.push_back(Xb[1] - Xa[1]);
+              face_weight.push_back(0.5 * Xa.distance(Xb));
+              face_type.push_back(
+                Cohesive::interface_type(cell->material_id(),
+                                         neighbor->material_id()));
+              face_cells.push_back(c);
+              const auto it = flat_index.find(neighbor->id());
+              face_cells.push_back(neighbor->is_locally_owned() &&
+                                       it != flat_index.end() ?
+                                     static_cast<int>(it->second) :
+                                     -1);
+              n_periodic_faces += is_periodic;
+              ++n_faces;
+            }
+        }
+      std::sort(fixed_dofs.begin(), fixed_dofs.end());
+      fixed_dofs.erase(std::unique(fixed_dofs.begin(), fixed_dofs.end()),
+                       fixed_dofs.end());
+      std::sort(top_dofs.begin(), top_dofs.end());
+      top_dofs.erase(std::unique(top_dofs.begin(), top_dofs.end()),
+                     top_dofs.end());
+    }
+  } // namespace Solver
+} // namespace pbx

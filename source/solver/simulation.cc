@@ -1,0 +1,536 @@
+// The impact simulation: parameters, set-up and the explicit time loop.
+//
+// The loop follows DESIGN.md sections 7 and 10. deal.II builds the mesh, the
+// DG numbering and the ghost exchange; everything that happens once per step
+// runs on the flat arrays of FlatMesh:
+//
+//   v^{n+1/2} = v^n + dt/2 a^n                 (free dofs)
+//   u^{n+1}   = u^n + dt v^{n+1/2}             (prescribed dofs: exact u(t))
+//   f^{n+1}   = f_bulk(u^{n+1}) + f_coh(u^{n+1})
+//   a^{n+1}   = f^{n+1} / m                    (lumped mass rho A / 3)
+//   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}
+//
+// The reaction r = m a_prescribed - f on the loaded dofs gives the nominal
+// stress and, integrated with the trapezoidal rule over the displacement
+// increments, the external work (the loading is displacement-controlled).
+
+#include <pbx/solver/simulation.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/fe/fe_simplex_p.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace pbx
+{
+  namespace Solver
+  {
+    // ---------------------------------------------------------------------
+    // Parameters
+    // ---------------------------------------------------------------------
+
+    void
+    Phase::declare_parameters(dealii::ParameterHandler &prm,
+                              const std::string        &name)
+    {
+      const bool grain = (name == "Grain");
+      prm.enter_subsection(name);
+      prm.declare_entry(
+        "Bulk law",
+        grain ? "saint venant-kirchhoff" : "neo-hookean",
+        dealii::Patterns::Selection(Material::BulkLawFactory::names()),
+        "Constitutive law of the phase: " + Material::BulkLawFactory::names() +
+          ". Each law reads the subsection of its name.");
+      prm.declare_entry("Density",
+                        grain ? "1580" : "900",
+                        dealii::Patterns::Double(0),
+                        "Mass density rho (paper Table 1). Units: kg/m^3.");
+      prm.declare_entry("Specific heat",
+                        grain ? "1254" : "1500",
+                        dealii::Patterns::Double(0),
+                        "Specific heat c (paper Table 1), used by the "
+                        "temperature field. Units: J/(kg K).");
+      Material::BulkLawFactory::declare_parameters(prm, name);
+      prm.leave_subsection();
+    }
+
+    void
+    Phase::parse_parameters(dealii::ParameterHandler &prm,
+                            const std::string        &phase_name)
+    {
+      name = phase_name;
+      prm.enter_subsection(phase_name);
+      density       = prm.get_double("Density");
+      specific_heat = prm.get_double("Specific heat");
+      AssertThrow(density > 0 && specific_heat > 0,
+                  dealii::ExcMessage(phase_name +
+                                     ": Density and Specific heat must be "
+                                     "positive."));
+      law = Material::BulkLawFactory::create(prm.get("Bulk law"), prm);
+      prm.leave_subsection();
+    }
+
+    void
+    Loading::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Loading");
+      prm.declare_entry(
+        "Lateral sides",
+        "confined",
+        dealii::Patterns::Selection("confined|unconfined"),
+        "confined: the left and right sides are periodic (nominally "
+        "uniaxial strain); unconfined: they are traction-free (nominally "
+        "uniaxial stress). The bottom is fixed; the top moves down.");
+      prm.declare_entry("Impact velocity",
+                        "50",
+                        dealii::Patterns::Double(),
+                        "V0: downward velocity of the top surface after the "
+                        "ramp (a negative value pulls the top up). Units: "
+                        "m/s.");
+      prm.declare_entry("Ramp time",
+                        "1e-6",
+                        dealii::Patterns::Double(1e-15),
+                        "t_ramp: the top velocity rises linearly from 0 to "
+                        "V0 over this time. Units: s.");
+      prm.declare_entry("Initial temperature",
+                        "300",
+                        dealii::Patterns::Double(0),
+                        "T_i: uniform initial temperature. Units: K.");
+      prm.leave_subsection();
+    }
+
+    void
+    Loading::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Loading");
+      confined            = prm.get("Lateral sides") == "confined";
+      impact_velocity     = prm.get_double("Impact velocity");
+      ramp_time           = prm.get_double("Ramp time");
+      initial_temperature = prm.get_double("Initial temperature");
+      prm.leave_subsection();
+      AssertThrow(initial_temperature > 0,
+                  dealii::ExcMessage(
+                    "Loading: Initial temperature must be positive (K)."));
+    }
+
+    void
+    Simulation::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      Mesh::Geometry::declare_parameters(prm);
+      Microstructure::Factory::declare_parameters(prm);
+      Loading::declare_parameters(prm);
+      Phase::declare_parameters(prm, "Grain");
+      Phase::declare_parameters(prm, "Binder");
+      Cohesive::CohesiveLaws::declare_parameters(prm);
+
+      prm.enter_subsection("Time");
+      prm.declare_entry("End time",
+                        "4e-6",
+                        dealii::Patterns::Double(0),
+                        "Duration of the simulation. Units: s.");
+      prm.declare_entry(
+        "Time step",
+        "auto",
+        dealii::Patterns::Anything(),
+        "auto: the safety factor times the stable step computed from the "
+        "bulk and cohesive stiffness; or a number (s), which must not exceed "
+        "that stable step.");
+      prm.declare_entry("Safety factor",
+                        "0.5",
+                        dealii::Patterns::Double(0.01, 1),
+                        "Fraction of the stable step used with Time step = "
+                        "auto (dimensionless).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      prm.declare_entry(
+        "Directory",
+        "results/default",
+        dealii::Patterns::Anything(),
+        "Folder for all results (created if missing; must not be named "
+        "'output', which the test harness uses).");
+      prm.declare_entry("History interval",
+                        "1e-8",
+                        dealii::Patterns::Double(0),
+                        "Time between rows of stress_strain.csv and "
+                        "energy.csv. Units: s.");
+      prm.declare_entry("Field interval",
+                        "5e-7",
+                        dealii::Patterns::Double(0),
+                        "Time between VTU field outputs (0: only the first "
+                        "and the last). Units: s.");
+      prm.declare_entry(
+        "Test mode",
+        "false",
+        dealii::Patterns::Bool(),
+        "Print rounded figures without timings or progress (for the test "
+        "suite).");
+      prm.leave_subsection();
+    }
+
+    Simulation::Simulation(dealii::ParameterHandler &prm,
+                           const MPI_Comm            comm,
+                           const std::string        &input_text)
+      : comm(comm)
+      , pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      , tria(comm)
+      , fe(dealii::FE_SimplexDGP<2>(1), 2)
+      , dof_handler(tria)
+      , input_text(input_text)
+    {
+      geometry.parse_parameters(prm);
+      loading.parse_parameters(prm);
+      phases[0].parse_parameters(prm, "Binder");
+      phases[1].parse_parameters(prm, "Grain");
+      cohesive = std::make_unique<Cohesive::CohesiveLaws>(prm);
+      microstructure =
+        Microstructure::Factory::create(prm, geometry.side_length);
+
+      prm.enter_subsection("Time");
+      end_time            = prm.get_double("End time");
+      requested_time_step = prm.get("Time step");
+      safety_factor       = prm.get_double("Safety factor");
+      prm.leave_subsection();
+      if (requested_time_step != "auto")
+        {
+          double value = 0;
+          try
+            {
+              value = dealii::Utilities::string_to_double(requested_time_step);
+            }
+          catch (...)
+            {
+              value = -1;
+            }
+          AssertThrow(value > 0,
+                      dealii::ExcMessage("Time/Time step: <" +
+                                         requested_time_step +
+                                         "> is neither 'auto' nor a positive "
+                                         "number of seconds."));
+        }
+      AssertThrow(end_time > 0,
+                  dealii::ExcMessage("Time/End time must be positive (s)."));
+
+      prm.enter_subsection("Output");
+      output_directory = prm.get("Directory");
+      history_interval = prm.get_double("History interval");
+      field_interval   = prm.get_double("Field interval");
+      test_mode        = prm.get_bool("Test mode");
+      prm.leave_subsection();
+      AssertThrow(!output_directory.empty(),
+                  dealii::ExcMessage("Output/Directory must not be empty."));
+      {
+        std::string tail = output_directory;
+        while (!tail.empty() && tail.back() == '/')
+          tail.pop_back();
+        tail = tail.substr(tail.find_last_of('/') + 1);
+        AssertThrow(tail != "output",
+                    dealii::ExcMessage(
+                      "Output/Directory must not be named 'output' (the test "
+                      "harness uses that name for a file)."));
+      }
+      AssertThrow(history_interval > 0,
+                  dealii::ExcMessage(
+                    "Output/History interval must be positive (s)."));
+
+      std::ostringstream text;
+      prm.print_parameters(text, dealii::ParameterHandler::ShortText);
+      prm_text = text.str();
+    }
+
+    Simulation::~Simulation()
+    {
+      dof_handler.clear();
+    }
+
+    // ---------------------------------------------------------------------
+    // Set-up: mesh, phases, flat arrays, masses, stable step
+    // ---------------------------------------------------------------------
+
+    void
+    Simulation::setup()
+    {
+      {
+        dealii::Triangulation<2> serial;
+        Mesh::make_crossed_square(serial,
+                                  geometry.side_length,
+                                  geometry.n_squares);
+        Mesh::assign_phases(serial, *microstructure);
+        if (loading.confined)
+          Mesh::make_periodic_in_x(serial);
+        Mesh::distribute(serial, tria, loading.confined);
+      }
+      dof_handler.distribute_dofs(fe);
+      mesh.build(dof_handler, geometry.side_length, loading.confined);
+
+      displacement.reinit(mesh.partitioner);
+      velocity.reinit(mesh.partitioner);
+      force.reinit(mesh.partitioner);
+      mass.reinit(mesh.partitioner);
+
+      // Lumped mass rho A / 3 per DG node and component (row sums of the
+      // consistent P1 mass matrix).
+      for (unsigned int p = 0; p < 2; ++p)
+        for (unsigned int c = mesh.phase_begin[p]; c < mesh.phase_begin[p + 1];
+             ++c)
+          for (unsigned int i = 0; i < 6; ++i)
+            mass.local_element(mesh.cell_dofs[6 * c + i]) =
+              phases[p].density * mesh.cell_area[c] / 3;
+      mass.update_ghost_values();
+      inverse_mass.resize(mass.locally_owned_size());
+      for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+        inverse_mass[i] = 1. / mass.local_element(i);
+
+      F.assign(4 * mesh.n_cells, 0);
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        F[4 * c] = F[4 * c + 3] = 1;
+      F_old = F;
+      P.assign(4 * mesh.n_cells, 0);
+      stored_energy.assign(mesh.n_cells, 0);
+      dissipation.assign(mesh.n_cells, 0);
+      cell_temperature.assign(mesh.n_cells, loading.initial_temperature);
+      // History only for laws that need it, contiguous per phase.
+      std::size_t n_history = 0;
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          history_begin[p] = n_history;
+          n_history += std::size_t(phases[p].law->n_history_values()) *
+                       (mesh.phase_begin[p + 1] - mesh.phase_begin[p]);
+        }
+      history.assign(n_history, 0);
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          const unsigned int nh = phases[p].law->n_history_values();
+          for (unsigned int c = mesh.phase_begin[p];
+               nh > 0 && c < mesh.phase_begin[p + 1];
+               ++c)
+            phases[p].law->initialize_history(
+              &history[history_begin[p] + nh * (c - mesh.phase_begin[p])]);
+        }
+      lambda_max.assign(2 * mesh.n_faces, 0);
+      top_reaction.assign(mesh.top_dofs.size(), 0);
+      top_increment.assign(mesh.top_dofs.size(), 0);
+      cumulative_dissipation.assign(mesh.n_cells, 0);
+
+      // Stable step from the bulk and the cohesive stiffness.
+      std::array<PhaseStiffness, 2> stiffness;
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          stiffness[p].mu = phases[p].law->shear_modulus();
+          stiffness[p].lambda =
+            phases[p].law->dilatational_modulus() - 2 * stiffness[p].mu;
+          stiffness[p].density = phases[p].density;
+        }
+      stable_step = estimate_stable_time_step(mesh, mass, stiffness, *cohesive);
+      if (requested_time_step == "auto")
+        {
+          // The largest step below the safety factor times the stable step
+          // that divides the end time into whole steps.
+          dt = safety_factor * stable_step.combined;
+          dt = end_time / std::ceil(end_time / dt * (1 - 1e-12));
+        }
+      else
+        {
+          dt = dealii::Utilities::string_to_double(requested_time_step);
+          std::ostringstream s;
+          s << "Time/Time step = " << dt
+            << " s exceeds the stable step of this mesh, "
+            << stable_step.combined << " s (bulk limit " << stable_step.bulk
+            << " s, cohesive limit " << stable_step.cohesive
+            << " s). Use a step below " << stable_step.combined
+            << " s or 'auto'.";
+          AssertThrow(dt <= stable_step.combined, dealii::ExcMessage(s.str()));
+        }
+
+      // Initial forces (zero at rest, but computed for consistency).
+      displacement.update_ghost_values();
+      compute_forces<true>();
+      print_setup_report();
+    }
+
+    // ---------------------------------------------------------------------
+    // Forces: bulk cells, then cohesive faces
+    // ---------------------------------------------------------------------
+
+    template <bool with_energy>
+    void
+    Simulation::compute_forces()
+    {
+      const double *u = displacement.begin();
+      double       *f = force.begin();
+      force           = 0;
+
+      // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle.
+      std::swap(F, F_old);
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        {
+          const unsigned int *d  = &mesh.cell_dofs[6 * c];
+          const double       *g  = &mesh.cell_gradients[6 * c];
+          double             *Fc = &F[4 * c];
+          Fc[0] = 1 + u[d[0]] * g[0] + u[d[2]] * g[2] + u[d[4]] * g[4];
+          Fc[1] = u[d[0]] * g[1] + u[d[2]] * g[3] + u[d[4]] * g[5];
+          Fc[2] = u[d[1]] * g[0] + u[d[3]] * g[2] + u[d[5]] * g[4];
+          Fc[3] = 1 + u[d[1]] * g[1] + u[d[3]] * g[3] + u[d[5]] * g[5];
+        }
+
+      // Stress by each phase's law, on its contiguous batch of cells.
+      double viscous = 0;
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          const unsigned int begin = mesh.phase_begin[p],
+                             end   = mesh.phase_begin[p + 1];
+          if (begin == end)
+            continue;
+          Material::CellBatch batch;
+          batch.n_cells     = end - begin;
+          batch.F           = &F[4 * begin];
+          batch.F_old       = &F_old[4 * begin];
+          batch.temperature = &cell_temperature[begin];
+          batch.history =
+            history.empty() ? nullptr : history.data() + history_begin[p];
+          batch.P             = &P[4 * begin];
+          batch.stored_energy = &stored_energy[begin];
+          batch.dissipation   = &dissipation[begin];
+          phases[p].law->update(dt, batch);
+          if (phases[p].law->n_history_values() > 0)
+            for (unsigned int c = begin; c < end; ++c)
+              {
+                viscous += mesh.cell_area[c] * dissipation[c];
+                cumulative_dissipation[c] += dissipation[c];
+              }
+        }
+      viscous_local += viscous;
+
+      // f_a -= A P grad N_a
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        {
+          const unsigned int *d  = &mesh.cell_dofs[6 * c];
+          const double       *g  = &mesh.cell_gradients[6 * c];
+          const double       *Pc = &P[4 * c];
+          const double        A  = mesh.cell_area[c];
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              f[d[2 * a]] -= A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]);
+              f[d[2 * a + 1]] -= A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]);
+            }
+        }
+
+      // Cohesive faces: two node pairs each, Lobatto weight w = |face|/2.
+      // The tangent t follows the current mid-surface of the face, the normal
+      // n = (-t_y, t_x) points from the minus to the plus side, and the
+      // separation is Delta = u+ - u- (the two nodes coincide in the
+      // reference configuration, periodic pairs included).
+      double recoverable = 0;
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        {
+          double *state = &lambda_max[2 * k];
+          if (state[0] >= 1. && state[1] >= 1.)
+            continue; // failed: transmits nothing (no contact yet)
+          const unsigned int *d = &mesh.face_dofs[8 * k];
+          // current mid-surface tangent: X_b - X_a + mean(u_b) - mean(u_a)
+          double tx = mesh.face_tangent[2 * k] +
+                      0.5 * (u[d[4]] + u[d[6]] - u[d[0]] - u[d[2]]);
+          double ty = mesh.face_tangent[2 * k + 1] +
+                      0.5 * (u[d[5]] + u[d[7]] - u[d[1]] - u[d[3]]);
+          const double inv_length = 1. / std::sqrt(tx * tx + ty * ty);
+          tx *= inv_length;
+          ty *= inv_length;
+          const double                 nx = -ty, ny = tx;
+          const Cohesive::BilinearLaw &law = cohesive->law(mesh.face_type[k]);
+          const double                 w   = mesh.face_weight[k];
+          for (unsigned int pair = 0; pair < 2; ++pair)
+            {
+              const unsigned int *e   = d + 4 * pair;
+              const double        jx  = u[e[2]] - u[e[0]];
+              const double        jy  = u[e[3]] - u[e[1]];
+              const double        dn  = jx * nx + jy * ny; // [u].n
+              const double        dt_ = jx * tx + jy * ty; // [u].t
+              double              tn, tt;
+              law.traction(dn, dt_, state[pair], tn, tt);
+              const double fx = w * (tn * nx + tt * tx);
+              const double fy = w * (tn * ny + tt * ty);
+              f[e[0]] += fx;
+              f[e[1]] += fy;
+              f[e[2]] -= fx;
+              f[e[3]] -= fy;
+              if (with_energy)
+                recoverable += 0.5 * w * (tn * dn + tt * dt_);
+            }
+        }
+      if (with_energy)
+        cohesive_recoverable_local = recoverable;
+      force.compress(dealii::VectorOperation::add);
+    }
+
+    template void
+    Simulation::compute_forces<true>();
+    template void
+    Simulation::compute_forces<false>();
+
+    // ---------------------------------------------------------------------
+    // The central-difference step
+    // ---------------------------------------------------------------------
+
+    void
+    Simulation::make_one_step(const bool with_energy)
+    {
+      const std::size_t n_owned = inverse_mass.size();
+      double           *u       = displacement.begin();
+      double           *v       = velocity.begin();
+      const double     *f       = force.begin();
+      const double      t_new   = current_time + dt;
+
+      // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
+      const double half_dt = 0.5 * dt;
+      for (std::size_t i = 0; i < n_owned; ++i)
+        {
+          v[i] += half_dt * f[i] * inverse_mass[i];
+          u[i] += dt * v[i];
+        }
+      // Prescribed motion: bottom fixed, top at the exact ramp displacement.
+      for (const unsigned int i : mesh.fixed_dofs)
+        u[i] = v[i] = 0;
+      const double         u_top  = loading.displacement(t_new);
+      std::vector<double> &du_top = top_increment;
+      for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+        {
+          const unsigned int i = mesh.top_dofs[k];
+          du_top[k]            = u_top - u[i] + dt * v[i];
+          u[i]                 = u_top;
+        }
+      displacement.update_ghost_values();
+
+      if (with_energy)
+        compute_forces<true>();
+      else
+        compute_forces<false>();
+
+      // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+      for (std::size_t i = 0; i < n_owned; ++i)
+        v[i] += half_dt * f[i] * inverse_mass[i];
+      for (const unsigned int i : mesh.fixed_dofs)
+        v[i] = 0;
+
+      // Reaction r = m a_prescribed - f on the top; external work by the
+      // trapezoidal rule over the displacement increment.
+      const double a_top = loading.acceleration(t_new);
+      const double v_top = loading.velocity(t_new);
+      double       work  = 0;
+      for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+        {
+          const unsigned int i        = mesh.top_dofs[k];
+          const double       reaction = mass.local_element(i) * a_top - f[i];
+          work += 0.5 * du_top[k] * (top_reaction[k] + reaction);
+          top_reaction[k] = reaction;
+          v[i]            = v_top;
+        }
+      external_work_local += work;
+      current_time = t_new;
+      ++n_steps;
+    }
+  } // namespace Solver
+} // namespace pbx

@@ -1,0 +1,19 @@
+# deal.II's test harness: tests/unit/<name>.cc link pbx-core, tests/app/<name>.prm
+# run pbx-cfem; each is compared with <name>.output by numdiff.
+find_program(NUMDIFF_EXECUTABLE NAMES numdiff)
+if(NOT NUMDIFF_EXECUTABLE)
+  message(FATAL_ERROR "numdiff is needed for the tests (apt-get install numdiff)")
+endif()
+add_subdirectory(unit)
+add_subdirectory(app)
+
+# The checked-in parameter reference is what the program prints.
+add_test(NAME doc/parameters_reference
+  COMMAND sh -c "$<TARGET_FILE:pbx-cfem> --print-parameters | diff -u ${CMAKE_SOURCE_DIR}/doc/parameters.prm -")
+
+# Every shipped scene is a valid parameter file.
+file(GLOB _scenes RELATIVE ${CMAKE_SOURCE_DIR}/prm ${CMAKE_SOURCE_DIR}/prm/*.prm)
+foreach(_scene ${_scenes})
+  add_test(NAME prm/validate/${_scene}
+    COMMAND pbx-cfem --validate ${CMAKE_SOURCE_DIR}/prm/${_scene})
+endforeach()

@@ -1,0 +1,2 @@
+set(TEST_TARGET pbx-cfem)
+deal_ii_pickup_tests()

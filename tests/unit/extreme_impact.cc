@@ -1,0 +1,42 @@
+// Stiff and extreme: a 500 m/s impact on a two-phase specimen with eta0 =
+// 1e-4 (cohesive stiffness 10x the default) runs on the automatic step
+// without NaN and with an energy residual below 1 % of the external work.
+
+#include "../simulation_helper.h"
+#include "../tests.h"
+
+using pbx_tests::check;
+using pbx_tests::rounded;
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  for (const std::string sides : {"confined", "unconfined"})
+    {
+      pbx_tests::SimulationFromText s(
+        "subsection Geometry\n set Side length = 0.6e-3\n"
+        " set Element size = 30e-6\nend\n"
+        "subsection Microstructure\n set Type = circles\n subsection circles\n"
+        "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
+        " end\nend\nsubsection Cohesive law\n set Eta0 = 1e-4\nend\n"
+        "subsection Loading\n set Lateral sides = " +
+        sides +
+        "\n set Impact velocity = 500\n set Ramp time = 2e-8\nend\n"
+        "subsection Output\n set Test mode = true\nend\n");
+      s->advance_to(1.2e-7);
+      const auto   e      = s->energies();
+      const auto   state  = s->nominal_state();
+      const auto   failed = s->failed_faces();
+      const double W      = e.external_work;
+      std::cout << sides << ": strain " << rounded(100 * state.strain, 4)
+                << " %, failed faces " << failed[0] + failed[1] + failed[2]
+                << ", residual/W = " << rounded(e.residual() / W, 2) << "\n";
+      check(std::isfinite(state.stress) && std::isfinite(e.kinetic) &&
+              std::isfinite(e.strain_energy),
+            sides + ": finite");
+      check(std::abs(e.residual()) < 0.01 * W,
+            sides + ": |residual| < 1 % of the external work");
+    }
+  return pbx_tests::exit_code();
+}

@@ -1,0 +1,257 @@
+// Energy balance over a loading-unloading cycle with stretch, shear, volume
+// change and rotation, driven through F directly with non-uniform steps
+// (some branches have tau_i A_T close to the step):
+//   work in = stored + dissipated  to 1e-8 relative,
+// with the work computed from the law's outputs P_n by the midpoint rule of
+// the update, sum_n P_mid : (F_{n+1} - F_n), P_mid = tau_mid F_mid^{-T},
+// tau_mid = (Q tau_n Q^T + tau_{n+1})/2 (MaterialPoint::step). The law's
+// dissipation of a step is this work minus the change of the stored energy;
+// for the hydrostatic part and G_inf the two are equal identically, so only
+// the Prony branches dissipate. The test checks that the outputs, the
+// history and the test's own bookkeeping agree, that the dissipation
+// converges to the physical one (a 16 times finer run), that the plain
+// trapezoidal rule 1/2 (P_n + P_{n+1}) : dF of the explicit solver differs
+// from it only at second order in the step, and that an end-point rate
+// bookkeeping sum dt s:s/(2 G tau A_T) does not close the balance.
+
+#include <pbx/material/viscoelastic.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <tests.h>
+#include <vector>
+
+namespace
+{
+  using namespace pbx::Material;
+
+  /** The viscoelastic law from the registry, with extra prm lines. */
+  std::unique_ptr<BulkLaw>
+  make_law(const std::string &lines = "")
+  {
+    dealii::ParameterHandler prm;
+    BulkLawFactory::declare_parameters(prm, "Binder");
+    prm.parse_input_from_string("subsection viscoelastic\n" + lines + "end\n");
+    return BulkLawFactory::create("viscoelastic", prm);
+  }
+
+  /** One binder cell driven through CellBatch by a given F(t). */
+  struct MaterialPoint
+  {
+    MaterialPoint(const Viscoelastic &law, const double temperature)
+      : law(law)
+      , history(law.n_history_values())
+      , temperature(temperature)
+    {
+      law.initialize_history(history.data());
+    }
+
+    /**
+     * Advance to @p F_new over @p dt and book the work of the step with the
+     * midpoint rule of the update: P_mid : (F_new - F) with
+     * P_mid = tau_mid F_mid^{-T}, tau_mid = (Q tau_n Q^T + tau_{n+1})/2,
+     * i.e. tau_mid : (L dt) with L dt = (F_new - F) F_mid^{-1} and Q the
+     * Hughes-Winget rotation of L; tau = P F^T from the law's output. The
+     * plain trapezoidal rule 1/2 (P_n + P_{n+1}) : (F_new - F) is booked too.
+     */
+    void
+    step(const double dt, const double *F_new)
+    {
+      double    P_new[4], psi = 0, d = 0;
+      CellBatch batch;
+      batch.n_cells       = 1;
+      batch.F             = F_new;
+      batch.F_old         = F;
+      batch.temperature   = &temperature;
+      batch.history       = history.data();
+      batch.P             = P_new;
+      batch.stored_energy = &psi;
+      batch.dissipation   = &d;
+      law.update(dt, batch);
+
+      double Fm[4], dF[4], t0[4], t1[4];
+      for (unsigned int i = 0; i < 4; ++i)
+        {
+          Fm[i] = 0.5 * (F[i] + F_new[i]);
+          dF[i] = F_new[i] - F[i];
+        }
+      kirchhoff(P, F, t0);
+      kirchhoff(P_new, F_new, t1);
+      const double Jm    = Fm[0] * Fm[3] - Fm[1] * Fm[2];
+      const double Fi[4] = {Fm[3] / Jm, -Fm[1] / Jm, -Fm[2] / Jm, Fm[0] / Jm};
+      double       L[4];
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = 0; j < 2; ++j)
+          L[2 * i + j] = dF[2 * i] * Fi[j] + dF[2 * i + 1] * Fi[2 + j];
+      const double h = 0.25 * (L[1] - L[2]);
+      const double c = (1 - h * h) / (1 + h * h), s = 2 * h / (1 + h * h);
+      const double Q[4]  = {c, s, -s, c};
+      double       QT[4] = {0, 0, 0, 0}, t0r[4] = {0, 0, 0, 0};
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = 0; j < 2; ++j)
+          for (unsigned int k = 0; k < 2; ++k)
+            QT[2 * i + j] += Q[2 * i + k] * t0[2 * k + j];
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = 0; j < 2; ++j)
+          for (unsigned int k = 0; k < 2; ++k)
+            t0r[2 * i + j] += QT[2 * i + k] * Q[2 * j + k];
+      const double D[4] = {L[0],
+                           0.5 * (L[1] + L[2]),
+                           0.5 * (L[1] + L[2]),
+                           L[3]};
+      for (unsigned int i = 0; i < 4; ++i)
+        {
+          work += 0.5 * (t0r[i] + t1[i]) * D[i];
+          work_trapezoid += 0.5 * (P[i] + P_new[i]) * dF[i];
+          P[i] = P_new[i];
+          F[i] = F_new[i];
+        }
+      stored = psi;
+      dissipated += d;
+      last_dissipation = d;
+      time += dt;
+    }
+
+    /** tau = P F^T, in-plane (xx, xy, yx, yy). */
+    static void
+    kirchhoff(const double *P, const double *F, double *tau)
+    {
+      tau[0] = P[0] * F[0] + P[1] * F[1];
+      tau[1] = P[0] * F[2] + P[1] * F[3];
+      tau[2] = P[2] * F[0] + P[3] * F[1];
+      tau[3] = P[2] * F[2] + P[3] * F[3];
+    }
+
+    /** Kirchhoff stress of the current state, in-plane (xx, xy, yx, yy). */
+    void
+    kirchhoff(double *tau) const
+    {
+      kirchhoff(P, F, tau);
+    }
+
+    const Viscoelastic &law;
+    std::vector<double> history;
+    double              temperature;
+    double              F[4]             = {1, 0, 0, 1};
+    double              P[4]             = {0, 0, 0, 0};
+    double              time             = 0;
+    double              work             = 0;
+    double              work_trapezoid   = 0;
+    double              stored           = 0;
+    double              dissipated       = 0;
+    double              last_dissipation = 0;
+  };
+} // namespace
+
+namespace
+{
+  /** Load parameter a(t) in [0, 1]: up over 1 us, down over 1 us. */
+  void
+  deformation(const double t, double *F)
+  {
+    const double a     = t < 1e-6 ? t / 1e-6 : std::max(0., 2. - t / 1e-6);
+    const double U[4]  = {1 - 0.15 * a, 0.1 * a, 0.1 * a, 1 + 0.05 * a};
+    const double theta = 0.8 * a + 0.3 * t / 1e-6;
+    const double c = std::cos(theta), s = std::sin(theta);
+    F[0] = c * U[0] - s * U[2];
+    F[1] = c * U[1] - s * U[3];
+    F[2] = s * U[0] + c * U[2];
+    F[3] = s * U[1] + c * U[3];
+  }
+
+  struct Result
+  {
+    double work, work_trapezoid, stored, dissipated, history_dissipated,
+      history_stored, rate_bookkeeping;
+  };
+
+  Result
+  run(const Viscoelastic &law, const double T, const unsigned int refine)
+  {
+    MaterialPoint point(law, T);
+    const auto   &p           = law.get_parameters();
+    const double  A           = law.shift_factor(T);
+    double        rate_booked = 0;
+    // Steps cycling through 0.3, 0.7, 1.3 and 2.9 ns (divided by refine).
+    const double steps[] = {0.3e-9, 0.7e-9, 1.3e-9, 2.9e-9};
+    unsigned int n       = 0;
+    while (point.time < 2e-6)
+      {
+        const double dt =
+          std::min(steps[(n++ / refine) % 4] / refine, 2e-6 - point.time);
+        double F[4];
+        deformation(point.time + dt, F);
+        point.step(dt, F);
+        // End-point rate bookkeeping, branch stresses read from the history
+        // (no folding in this run).
+        const double *h = point.history.data() + Viscoelastic::branch_index;
+        for (unsigned int i = 0; i < p.moduli.size(); ++i)
+          {
+            const double m = h[3 * i], d = h[3 * i + 1], q = h[3 * i + 2];
+            rate_booked += dt * (6 * m * m + 2 * d * d + 2 * q * q) /
+                           (2 * p.moduli[i] * p.relaxation_times[i] * A);
+          }
+      }
+    return {point.work,
+            point.work_trapezoid,
+            point.stored,
+            point.dissipated,
+            Viscoelastic::accumulated_dissipation(point.history.data()),
+            law.stored_energy(point.history.data()),
+            rate_booked};
+  }
+} // namespace
+
+int
+main()
+{
+  std::cout << std::setprecision(10);
+  const auto          law_ptr = make_law("set Fold fast branches = false\n");
+  const Viscoelastic &law     = dynamic_cast<const Viscoelastic &>(*law_ptr);
+
+  for (const double T : {296., 260.})
+    {
+      const Result r = run(law, T, 1);
+      std::cout << "T = " << T << " K: stored/work = "
+                << pbx_tests::rounded(r.stored / r.work, 6)
+                << ", dissipated/work = "
+                << pbx_tests::rounded(r.dissipated / r.work, 6) << std::endl;
+      const double imbalance =
+        std::abs(r.work - r.stored - r.dissipated) / r.work;
+      pbx_tests::check(imbalance < 1e-8,
+                       "  work = stored + dissipated",
+                       "relative imbalance " + std::to_string(imbalance));
+      pbx_tests::check(pbx_tests::relative_error(r.history_dissipated,
+                                                 r.dissipated) < 1e-12 &&
+                         pbx_tests::relative_error(r.history_stored, r.stored) <
+                           1e-12,
+                       "  history agrees with the outputs");
+      pbx_tests::check(r.dissipated > 0, "  positive dissipation");
+
+      const Result fine = run(law, T, 16);
+      const double change =
+        pbx_tests::relative_error(r.dissipated, fine.dissipated);
+      pbx_tests::check(change < 1e-3,
+                       "  dissipation as with 16x finer steps (0.1 %)",
+                       "relative change " + std::to_string(change));
+
+      const double trapezoid_difference =
+        std::abs(r.work_trapezoid - r.work) / r.work;
+      const double trapezoid_difference_fine =
+        std::abs(fine.work_trapezoid - fine.work) / fine.work;
+      pbx_tests::check(trapezoid_difference < 1e-3 &&
+                         trapezoid_difference_fine < trapezoid_difference / 100,
+                       "  trapezoidal work: second order difference");
+
+      const double rate_imbalance =
+        std::abs(r.work - r.stored - r.rate_bookkeeping) / r.work;
+      std::cout << "  end-point rate bookkeeping: imbalance/work = "
+                << pbx_tests::rounded(rate_imbalance, 2) << std::endl;
+      pbx_tests::check(rate_imbalance > 1e-6,
+                       "  end-point rate bookkeeping does not close");
+    }
+  return pbx_tests::exit_code();
+}
