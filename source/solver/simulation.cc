@@ -21,6 +21,7 @@
 #include <deal.II/fe/fe_simplex_p.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -360,9 +361,10 @@ namespace pbx
     void
     Simulation::compute_forces()
     {
-      const double *u = displacement.begin();
-      double       *f = force.begin();
-      force           = 0;
+      const auto    start = std::chrono::steady_clock::now();
+      const double *u     = displacement.begin();
+      double       *f     = force.begin();
+      force               = 0;
 
       // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle.
       std::swap(F, F_old);
@@ -419,6 +421,9 @@ namespace pbx
             }
         }
 
+      const auto cells_done = std::chrono::steady_clock::now();
+      cell_seconds += std::chrono::duration<double>(cells_done - start).count();
+
       // Cohesive faces: two node pairs each, Lobatto weight w = |face|/2.
       // The tangent t follows the current mid-surface of the face, the normal
       // n = (-t_y, t_x) points from the minus to the plus side, and the
@@ -463,6 +468,9 @@ namespace pbx
         }
       if (with_energy)
         cohesive_recoverable_local = recoverable;
+      face_seconds += std::chrono::duration<double>(
+                        std::chrono::steady_clock::now() - cells_done)
+                        .count();
       force.compress(dealii::VectorOperation::add);
     }
 
@@ -478,11 +486,12 @@ namespace pbx
     void
     Simulation::make_one_step(const bool with_energy)
     {
-      const std::size_t n_owned = inverse_mass.size();
-      double           *u       = displacement.begin();
-      double           *v       = velocity.begin();
-      const double     *f       = force.begin();
-      const double      t_new   = current_time + dt;
+      const auto        step_start = std::chrono::steady_clock::now();
+      const std::size_t n_owned    = inverse_mass.size();
+      double           *u          = displacement.begin();
+      double           *v          = velocity.begin();
+      const double     *f          = force.begin();
+      const double      t_new      = current_time + dt;
 
       // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
       const double half_dt = 0.5 * dt;
@@ -531,6 +540,9 @@ namespace pbx
       external_work_local += work;
       current_time = t_new;
       ++n_steps;
+      step_seconds += std::chrono::duration<double>(
+                        std::chrono::steady_clock::now() - step_start)
+                        .count();
     }
   } // namespace Solver
 } // namespace pbx

@@ -470,7 +470,17 @@ namespace pbx
         << "time_step: " << dt << "\n"
         << "end_time: " << current_time << "\n"
         << "interrupted: " << (interrupted ? "yes" : "no") << "\n"
-        << "wall_time: " << wall_time << "\n";
+        << "wall_time: " << wall_time << "\n"
+        << "step_time_ms: " << 1e3 * step_seconds / std::max(1u, n_steps)
+        << "\n"
+        << "cell_loop_ns_per_cell: "
+        << 1e9 * cell_seconds / std::max(1u, n_steps) /
+             std::max(1u, mesh.n_cells)
+        << "\n"
+        << "face_loop_ns_per_face: "
+        << 1e9 * face_seconds / std::max(1u, n_steps) /
+             std::max(1u, mesh.n_faces)
+        << "\n";
       std::ofstream(output_directory + "/summary.txt") << s.str();
 
       if (test_mode)

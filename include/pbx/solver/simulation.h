@@ -281,6 +281,9 @@ namespace pbx
       double external_work_local        = 0;
       double viscous_local              = 0;
       double cohesive_recoverable_local = 0;
+
+      // Wall time spent in the steps, and in their cell and face loops (s).
+      double step_seconds = 0, cell_seconds = 0, face_seconds = 0;
     };
   } // namespace Solver
 } // namespace pbx
