@@ -22,6 +22,17 @@ namespace pbx
     }
 
 
+    void
+    HyperelasticLaw::update(const double, const CellBatch &batch) const
+    {
+      for (std::size_t c = 0; c < batch.n_cells; ++c)
+        {
+          stress(batch.F + 4 * c, batch.P + 4 * c, batch.stored_energy[c]);
+          batch.dissipation[c] = 0;
+        }
+    }
+
+
     namespace BulkLawFactory
     {
       namespace

@@ -92,16 +92,6 @@ namespace pbx
       energy = 0.5 * mu * (trC - 3 - 2 * logJ) + 0.5 * lambda * logJ * logJ;
     }
 
-    void
-    NeoHookean::update(const double, const CellBatch &batch) const
-    {
-      for (std::size_t c = 0; c < batch.n_cells; ++c)
-        {
-          stress(batch.F + 4 * c, batch.P + 4 * c, batch.stored_energy[c]);
-          batch.dissipation[c] = 0;
-        }
-    }
-
     PBX_REGISTER_BULK_LAW(NeoHookean, "neo-hookean")
   } // namespace Material
 } // namespace pbx

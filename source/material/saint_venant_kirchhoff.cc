@@ -92,16 +92,6 @@ namespace pbx
         0.5 * lambda * trE * trE + mu * (E00 * E00 + E11 * E11 + 2 * E01 * E01);
     }
 
-    void
-    SaintVenantKirchhoff::update(const double, const CellBatch &batch) const
-    {
-      for (std::size_t c = 0; c < batch.n_cells; ++c)
-        {
-          stress(batch.F + 4 * c, batch.P + 4 * c, batch.stored_energy[c]);
-          batch.dissipation[c] = 0;
-        }
-    }
-
     PBX_REGISTER_BULK_LAW(SaintVenantKirchhoff, "saint venant-kirchhoff")
   } // namespace Material
 } // namespace pbx

@@ -95,6 +95,22 @@ namespace pbx
 
 
     /**
+     * A hyperelastic law without history: update() evaluates stress() on
+     * every cell of the batch and dissipates nothing.
+     */
+    class HyperelasticLaw : public BulkLaw
+    {
+    public:
+      /** P (4, row major) and energy density W of one deformation gradient. */
+      virtual void
+      stress(const double *F, double *P, double &energy) const = 0;
+
+      void
+      update(const double time_step, const CellBatch &batch) const override;
+    };
+
+
+    /**
      * Registry of bulk laws: each law registers a function that declares its
      * parameters and one that creates it from them. Laws register themselves
      * with PBX_REGISTER_BULK_LAW at the bottom of their .cc file.

@@ -18,7 +18,7 @@ namespace pbx
      * instantaneous Prony moduli G0 = 2.156 GPa and K = 3.65 GPa (lambda =
      * K - 2 G0/3).
      */
-    class NeoHookean : public BulkLaw
+    class NeoHookean : public HyperelasticLaw
     {
     public:
       NeoHookean(const double bulk_modulus, const double shear_modulus);
@@ -42,11 +42,7 @@ namespace pbx
       shear_modulus() const override;
 
       void
-      update(const double time_step, const CellBatch &batch) const override;
-
-      /** Stress and energy density of one deformation gradient. */
-      void
-      stress(const double *F, double *P, double &energy) const;
+      stress(const double *F, double *P, double &energy) const override;
 
     private:
       double lambda;

@@ -17,7 +17,7 @@ namespace pbx
      * only. Used for the HMX grains and, with the instantaneous Prony moduli,
      * as the elastic stand-in of the binder.
      */
-    class SaintVenantKirchhoff : public BulkLaw
+    class SaintVenantKirchhoff : public HyperelasticLaw
     {
     public:
       /** From Young's modulus (Pa) and Poisson's ratio. */
@@ -43,11 +43,7 @@ namespace pbx
       shear_modulus() const override;
 
       void
-      update(const double time_step, const CellBatch &batch) const override;
-
-      /** Stress and energy density of one deformation gradient. */
-      void
-      stress(const double *F, double *P, double &energy) const;
+      stress(const double *F, double *P, double &energy) const override;
 
     private:
       double young;
