@@ -23,6 +23,20 @@ set(PBX_SOURCES
   source/microstructure/microstructure.cc
   source/microstructure/uniform.cc
   source/microstructure/circles.cc
+  source/microstructure/box_index.cc
+  source/microstructure/size_distribution.cc
+  source/microstructure/mesh_samples.cc
+  source/microstructure/grain_set.cc
+  source/microstructure/grain_packing.cc
+  source/microstructure/power_diagram.cc
+  source/microstructure/generated_grains.cc
+  source/microstructure/normal_circles.cc
+  source/microstructure/bimodal_circles.cc
+  source/microstructure/diamonds.cc
+  source/microstructure/multifaceted.cc
+  source/microstructure/gray_image.cc
+  source/microstructure/image.cc
+  source/microstructure/statistics.cc
   source/solver/flat_mesh.cc
   source/solver/stable_time_step.cc
   source/solver/simulation.cc
@@ -31,10 +45,16 @@ set(PBX_SOURCES
 add_library(pbx-core SHARED ${PBX_SOURCES})
 target_include_directories(pbx-core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(pbx-core)
+find_package(PNG REQUIRED)
+target_link_libraries(pbx-core PNG::PNG)
 
 add_executable(pbx-cfem source/main.cc)
 deal_ii_setup_target(pbx-cfem)
 target_link_libraries(pbx-cfem pbx-core)
+
+add_executable(benchmark_microstructure contrib/benchmark_microstructure.cc)
+deal_ii_setup_target(benchmark_microstructure)
+target_link_libraries(benchmark_microstructure pbx-core)
 
 enable_testing()
 add_subdirectory(tests)

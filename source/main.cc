@@ -3,6 +3,9 @@
 //
 //   pbx-cfem FILE.prm              run the scene
 //   pbx-cfem --validate FILE.prm   check the file and exit
+//   pbx-cfem --microstructure FILE.prm
+//                                  write the microstructure (statistics,
+//                                  phase map) and exit
 //   pbx-cfem --print-parameters    print every parameter with its doc
 
 #include <pbx/solver/simulation.h>
@@ -23,6 +26,7 @@ namespace
   {
     std::cerr << "Usage: pbx-cfem FILE.prm\n"
               << "       pbx-cfem --validate FILE.prm\n"
+              << "       pbx-cfem --microstructure FILE.prm\n"
               << "       pbx-cfem --print-parameters\n";
   }
 
@@ -59,7 +63,10 @@ main(int argc, char **argv)
           return 0;
         }
       const bool validate = args.size() == 2 && args[0] == "--validate";
-      if (!validate && (args.size() != 1 || args[0].rfind("--", 0) == 0))
+      const bool microstructure_only =
+        args.size() == 2 && args[0] == "--microstructure";
+      if (!validate && !microstructure_only &&
+          (args.size() != 1 || args[0].rfind("--", 0) == 0))
         {
           if (root)
             print_usage();
@@ -76,6 +83,11 @@ main(int argc, char **argv)
         {
           if (root)
             std::cout << file << ": OK" << std::endl;
+          return 0;
+        }
+      if (microstructure_only)
+        {
+          simulation.write_microstructure();
           return 0;
         }
       stage = "setting up " + file;

@@ -47,7 +47,9 @@ namespace pbx
       }
 
       std::unique_ptr<Microstructure>
-      create(dealii::ParameterHandler &prm, const double side_length)
+      create(dealii::ParameterHandler &prm,
+             const double              side_length,
+             const double              element_size)
       {
         prm.enter_subsection("Microstructure");
         const std::string type = prm.get("Type");
@@ -55,6 +57,16 @@ namespace pbx
         AssertThrow(it != registry().end(),
                     dealii::ExcMessage("Unknown microstructure type <" + type +
                                        ">."));
+        prm.enter_subsection(type);
+        try
+          {
+            prm.set("Mesh element size", element_size);
+          }
+        catch (const dealii::ParameterHandler::ExcEntryUndeclared &)
+          {
+            // this type does not measure itself on the mesh
+          }
+        prm.leave_subsection();
         auto m = it->second.second(prm, side_length);
         prm.leave_subsection();
         return m;

@@ -60,9 +60,8 @@ namespace pbx
     void
     FlatMesh::build(const dealii::DoFHandler<2> &dof_handler,
                     const double                 side_length,
-                    const bool                   periodic)
+                    const bool                   sliding_bottom)
     {
-      (void)periodic;
       dealii::IndexSet relevant;
       dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
       partitioner = std::make_shared<dealii::Utilities::MPI::Partitioner>(
@@ -156,7 +155,11 @@ namespace pbx
                       const unsigned int *d = &cell_dofs[6 * c + 2 * cv];
                       if (id == Mesh::bottom)
                         {
-                          fixed_dofs.push_back(d[0]);
+                          // x only where the bottom is fixed, or at x = 0
+                          // to remove the rigid motion of a sliding bottom
+                          const dealii::Point<2> X = cell->vertex(cv);
+                          if (!sliding_bottom || X[0] < tolerance)
+                            fixed_dofs.push_back(d[0]);
                           fixed_dofs.push_back(d[1]);
                         }
                       else

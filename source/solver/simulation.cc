@@ -42,7 +42,7 @@ namespace pbx
       prm.enter_subsection(name);
       prm.declare_entry(
         "Bulk law",
-        grain ? "saint venant-kirchhoff" : "neo-hookean",
+        grain ? "saint venant-kirchhoff" : "viscoelastic",
         dealii::Patterns::Selection(Material::BulkLawFactory::names()),
         "Constitutive law of the phase: " + Material::BulkLawFactory::names() +
           ". Each law reads the subsection of its name.");
@@ -86,6 +86,13 @@ namespace pbx
         "confined: the left and right sides are periodic (nominally "
         "uniaxial strain); unconfined: they are traction-free (nominally "
         "uniaxial stress). The bottom is fixed; the top moves down.");
+      prm.declare_entry(
+        "Bottom",
+        "fixed",
+        dealii::Patterns::Selection("fixed|sliding"),
+        "fixed: the bottom nodes are held in x and y (the paper's rigid "
+        "boundary); sliding: held in y only (and in x at x = 0), a "
+        "frictionless support for a uniform uniaxial state.");
       prm.declare_entry("Impact velocity",
                         "50",
                         dealii::Patterns::Double(),
@@ -109,6 +116,7 @@ namespace pbx
     {
       prm.enter_subsection("Loading");
       confined            = prm.get("Lateral sides") == "confined";
+      sliding_bottom      = prm.get("Bottom") == "sliding";
       impact_velocity     = prm.get_double("Impact velocity");
       ramp_time           = prm.get_double("Ramp time");
       initial_temperature = prm.get_double("Initial temperature");
@@ -141,7 +149,7 @@ namespace pbx
         "bulk and cohesive stiffness; or a number (s), which must not exceed "
         "that stable step.");
       prm.declare_entry("Safety factor",
-                        "0.5",
+                        "0.8",
                         dealii::Patterns::Double(0.01, 1),
                         "Fraction of the stable step used with Time step = "
                         "auto (dimensionless).");
@@ -187,9 +195,10 @@ namespace pbx
       loading.parse_parameters(prm);
       phases[0].parse_parameters(prm, "Binder");
       phases[1].parse_parameters(prm, "Grain");
-      cohesive = std::make_unique<Cohesive::CohesiveLaws>(prm);
-      microstructure =
-        Microstructure::Factory::create(prm, geometry.side_length);
+      cohesive       = std::make_unique<Cohesive::CohesiveLaws>(prm);
+      microstructure = Microstructure::Factory::create(prm,
+                                                       geometry.side_length,
+                                                       geometry.element_size);
 
       prm.enter_subsection("Time");
       end_time            = prm.get_double("End time");
@@ -266,7 +275,7 @@ namespace pbx
         Mesh::distribute(serial, tria, loading.confined);
       }
       dof_handler.distribute_dofs(fe);
-      mesh.build(dof_handler, geometry.side_length, loading.confined);
+      mesh.build(dof_handler, geometry.side_length, loading.sliding_bottom);
 
       displacement.reinit(mesh.partitioner);
       velocity.reinit(mesh.partitioner);

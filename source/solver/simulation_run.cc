@@ -1,6 +1,7 @@
 // The run driver of Simulation: the loop over steps with its history, field
 // and summary output, the progress line and the set-up report.
 
+#include <pbx/microstructure/statistics.h>
 #include <pbx/solver/simulation.h>
 
 #include <deal.II/base/array_view.h>
@@ -66,6 +67,15 @@ namespace pbx
                       MPI_SUM,
                       comm);
         return v;
+      }
+
+      /** A number with the stream's default (6-digit) precision. */
+      std::string
+      format(const double x)
+      {
+        std::ostringstream s;
+        s << x;
+        return s.str();
       }
 
       std::string
@@ -186,8 +196,7 @@ namespace pbx
             << precision(stable_step.wave_transit * 1e9) << " ns)\n"
             << "  time step: " << precision(dt * 1e9) << " ns"
             << (requested_time_step == "auto" ?
-                  " (auto, safety factor " +
-                    dealii::Utilities::to_string(safety_factor) + ")" :
+                  " (auto, safety factor " + format(safety_factor) + ")" :
                   std::string(" (given)"))
             << ", about " << std::ceil(end_time / dt) << " steps\n";
 
@@ -507,9 +516,30 @@ namespace pbx
     }
 
     void
+    Simulation::write_microstructure() const
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      std::filesystem::create_directories(output_directory);
+      const auto statistics =
+        Microstructure::measure_statistics(*microstructure,
+                                           geometry.side_length,
+                                           geometry.element_size);
+      Microstructure::write_statistics_csv(statistics,
+                                           output_directory +
+                                             "/microstructure.csv");
+      Microstructure::write_phase_png(*microstructure,
+                                      geometry.side_length,
+                                      std::min(1000u, 10 * geometry.n_squares),
+                                      output_directory + "/microstructure.png");
+      Microstructure::print_statistics(statistics, std::cout);
+    }
+
+    void
     Simulation::run()
     {
       const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+      write_microstructure();
       if (root)
         {
           std::filesystem::create_directories(output_directory);

@@ -1,7 +1,7 @@
 // Without failure, the energy ledger closes: the external work (reaction
 // times prescribed motion) equals kinetic + strain + recoverable cohesive
-// energy, with a residual below 0.1 % of the external work, for a two-phase
-// specimen, confined and unconfined.
+// energy + viscous dissipation of the binder, with a residual below 0.1 % of
+// the external work, for a two-phase specimen, confined and unconfined.
 
 #include "../simulation_helper.h"
 #include "../tests.h"
@@ -32,7 +32,9 @@ main(int argc, char **argv)
       std::cout << sides << ": external work " << rounded(W * 1e3, 4)
                 << " mJ/m; kinetic " << rounded(e.kinetic / W, 3) << ", strain "
                 << rounded(e.strain_energy / W, 3) << ", cohesive "
-                << rounded(e.cohesive_recoverable / W, 3) << " of it\n";
+                << rounded(e.cohesive_recoverable / W, 3) << ", viscous "
+                << rounded(e.viscous / W, 3) << " of it\n";
+      check(e.viscous > 0, sides + ": the binder dissipates");
       check(failed[0] + failed[1] + failed[2] == 0, sides + ": no face failed");
       check(W > 0, sides + ": positive external work");
       check(std::abs(e.residual()) < 1e-3 * W,

@@ -89,9 +89,16 @@ namespace pbx
       void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      /** Create the selected microstructure for a square of side @p L (m). */
+      /**
+       * Create the selected microstructure for a square of side @p L (m)
+       * meshed with element size @p h (m). A type that measures itself on
+       * the mesh reads 'Mesh element size'; it is set here to @p h so that
+       * the microstructure and the solver see the same mesh.
+       */
       std::unique_ptr<Microstructure>
-      create(dealii::ParameterHandler &prm, const double side_length);
+      create(dealii::ParameterHandler &prm,
+             const double              side_length,
+             const double              element_size);
     } // namespace Factory
   }   // namespace Microstructure
 } // namespace pbx

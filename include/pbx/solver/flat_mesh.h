@@ -25,11 +25,15 @@ namespace pbx
      */
     struct FlatMesh
     {
-      /** Build from a DoFHandler with FESystem(FE_SimplexDGP<2>(1), 2). */
+      /**
+       * Build from a DoFHandler with FESystem(FE_SimplexDGP<2>(1), 2). With
+       * @p sliding_bottom the bottom nodes are held in y only (and in x at
+       * x = 0); otherwise in x and y.
+       */
       void
       build(const dealii::DoFHandler<2> &dof_handler,
             const double                 side_length,
-            const bool                   periodic);
+            const bool                   sliding_bottom);
 
       /** Partitioner of displacement-like vectors (owned + ghosts). */
       std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
@@ -75,7 +79,7 @@ namespace pbx
       unsigned int n_periodic_faces = 0;
 
       // ---- boundary nodes ----
-      /** Local indices of dofs held at zero (bottom: x and y). */
+      /** Local indices of dofs held at zero (bottom). */
       std::vector<unsigned int> fixed_dofs;
       /** Local indices of the y dofs moved by the impactor (top). */
       std::vector<unsigned int> top_dofs;

@@ -47,6 +47,7 @@ namespace pbx
     struct Loading
     {
       bool   confined            = true;
+      bool   sliding_bottom      = false;
       double impact_velocity     = 50;   //!< V0 (m/s)
       double ramp_time           = 1e-6; //!< t_ramp (s)
       double initial_temperature = 300;  //!< K
@@ -124,6 +125,14 @@ namespace pbx
                  const std::string        &input_text = "");
 
       ~Simulation();
+
+      /**
+       * Measure the microstructure on the mesh and write
+       * microstructure.csv and microstructure.png into the output
+       * directory; print the comparison with what was requested.
+       */
+      void
+      write_microstructure() const;
 
       /** Mesh, phases, flat arrays, masses, time step. */
       void

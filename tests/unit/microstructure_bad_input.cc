@@ -1,0 +1,137 @@
+// Bad input stops with a message that says what is wrong and what would
+// work: a missing image, a file that is not an image, a corrupt PNG, a bad
+// threshold, a volume fraction the shape cannot reach, grains too large for
+// the square, a minimum diameter below the element size.
+
+#include <pbx/microstructure/gray_image.h>
+
+#include <cctype>
+#include <fstream>
+#include <vector>
+
+#include "microstructure_tools.h"
+
+namespace
+{
+  /** Check that creating the microstructure throws with all of @p words
+   * in the message. */
+  void
+  expect_error(const std::string                        &name,
+               const std::string                        &type,
+               const std::map<std::string, std::string> &settings,
+               const std::vector<std::string>           &words)
+  {
+    std::string message;
+    try
+      {
+        pbx_tests::make_microstructure(type, settings, 3e-3);
+      }
+    catch (const std::exception &e)
+      {
+        // deal.II wraps long messages over several lines.
+        std::string text  = e.what();
+        bool        space = false;
+        for (const char c : text)
+          if (std::isspace(static_cast<unsigned char>(c)))
+            space = true;
+          else
+            {
+              if (space && !message.empty())
+                message += ' ';
+              message += c;
+              space = false;
+            }
+      }
+    bool all = !message.empty();
+    for (const auto &w : words)
+      all &= (message.find(w) != std::string::npos);
+    pbx_tests::check(all,
+                     name,
+                     message.empty() ?
+                       "no error" :
+                       message.substr(message.find("Additional information:")));
+  }
+} // namespace
+
+int
+main()
+{
+  expect_error("missing image",
+               "image",
+               {{"File", "no_such_file.png"}},
+               {"Cannot open", "no_such_file.png", "Give a PNG"});
+
+  {
+    std::ofstream out("not_an_image.png");
+    out << "key,value\nvolume_fraction,0.5\n";
+  }
+  expect_error("not an image",
+               "image",
+               {{"File", "not_an_image.png"}},
+               {"neither a PNG nor a PGM", "Give a PNG"});
+
+  {
+    pbx::Microstructure::GrayImage image;
+    image.width = image.height = 64;
+    image.pixels.assign(64 * 64, 0);
+    for (unsigned int i = 0; i < image.pixels.size(); i += 3)
+      image.pixels[i] = 255;
+    image.write_png("truncated.png");
+    std::ifstream     in("truncated.png", std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                            std::istreambuf_iterator<char>());
+    in.close();
+    std::ofstream out("truncated.png", std::ios::binary);
+    out.write(bytes.data(), bytes.size() / 2);
+  }
+  expect_error("truncated PNG",
+               "image",
+               {{"File", "truncated.png"}},
+               {"Cannot decode the PNG", "truncated or corrupt"});
+
+  {
+    std::ofstream out("truncated.pgm", std::ios::binary);
+    out << "P5\n100 100\n255\n" << std::string(50, 'x');
+  }
+  expect_error("truncated PGM",
+               "image",
+               {{"File", "truncated.pgm"}},
+               {"Cannot decode the PGM", "Give a PNG"});
+
+  expect_error("bad threshold",
+               "image",
+               {{"File", "truncated.png"}, {"Threshold", "dark"}},
+               {"Threshold <dark>", "'auto'"});
+
+  expect_error("circles cannot reach 0.93",
+               "normal circles",
+               {{"Volume fraction", "0.93"}},
+               {"cannot be reached", "Use a lower volume fraction"});
+
+  expect_error("diamonds of equal size jam below 0.9",
+               "diamonds",
+               {{"Volume fraction", "0.9"},
+                {"Diameter SD", "0"},
+                {"Mean diameter", "3e-4"}},
+               {"jammed", "Use a lower volume fraction"});
+
+  expect_error("grains larger than the domain",
+               "normal circles",
+               {{"Mean diameter", "4e-3"}, {"Diameter SD", "1e-4"}},
+               {"too large", "smaller mean diameter"});
+
+  expect_error("bimodal grains larger than the domain",
+               "bimodal circles",
+               {{"Coarse mean diameter", "1.5e-3"}},
+               {"too large", "larger square"});
+
+  expect_error("minimum diameter below the element size",
+               "multifaceted",
+               {{"Minimum diameter", "1e-5"}},
+               {"not be resolved", "at least the element size"});
+
+  std::remove("not_an_image.png");
+  std::remove("truncated.png");
+  std::remove("truncated.pgm");
+  return pbx_tests::exit_code();
+}
