@@ -37,6 +37,9 @@ set(PBX_SOURCES
   source/microstructure/gray_image.cc
   source/microstructure/image.cc
   source/microstructure/statistics.cc
+  source/contact/contact_surfaces.cc
+  source/contact/friction_law.cc
+  source/heat/temperature_field.cc
   source/solver/flat_mesh.cc
   source/solver/stable_time_step.cc
   source/solver/simulation.cc

@@ -135,6 +135,9 @@ namespace pbx
       Phase::declare_parameters(prm, "Grain");
       Phase::declare_parameters(prm, "Binder");
       Cohesive::CohesiveLaws::declare_parameters(prm);
+      Heat::Parameters::declare_parameters(prm);
+      Contact::ContactLaws::declare_parameters(prm);
+      Heat::Parameters::declare_parameters(prm);
 
       prm.enter_subsection("Time");
       prm.declare_entry("End time",
@@ -195,7 +198,9 @@ namespace pbx
       loading.parse_parameters(prm);
       phases[0].parse_parameters(prm, "Binder");
       phases[1].parse_parameters(prm, "Grain");
-      cohesive       = std::make_unique<Cohesive::CohesiveLaws>(prm);
+      cohesive = std::make_unique<Cohesive::CohesiveLaws>(prm);
+      heat_parameters.parse_parameters(prm);
+      contact_laws   = std::make_unique<Contact::ContactLaws>(prm, *cohesive);
       microstructure = Microstructure::Factory::create(prm,
                                                        geometry.side_length,
                                                        geometry.element_size);
@@ -276,6 +281,31 @@ namespace pbx
       }
       dof_handler.distribute_dofs(fe);
       mesh.build(dof_handler, geometry.side_length, loading.sliding_bottom);
+      if (contact_laws->enabled)
+        {
+          std::array<Contact::ThermalProperties, 2> thermal;
+          for (unsigned int p = 0; p < 2; ++p)
+            thermal[p] = {heat_parameters.conductivity[p],
+                          phases[p].density,
+                          phases[p].specific_heat};
+          contact = std::make_unique<Contact::ContactSurfaces>(
+            *contact_laws,
+            Contact::make_mesh_view(mesh,
+                                    geometry.side_length,
+                                    geometry.element_size,
+                                    loading.confined),
+            Contact::HeatPartition(thermal));
+          contact->collect_heat(heat_parameters.mode != Heat::Mode::off);
+        }
+      if (heat_parameters.mode != Heat::Mode::off)
+        {
+          heat = std::make_unique<Heat::TemperatureField>(heat_parameters);
+          heat->setup(tria,
+                      mesh,
+                      {{phases[0].density, phases[1].density}},
+                      {{phases[0].specific_heat, phases[1].specific_heat}},
+                      loading.initial_temperature);
+        }
 
       displacement.reinit(mesh.partitioner);
       velocity.reinit(mesh.partitioner);
@@ -412,6 +442,8 @@ namespace pbx
               {
                 viscous += mesh.cell_area[c] * dissipation[c];
                 cumulative_dissipation[c] += dissipation[c];
+                if (heat)
+                  heat->add_cell_heat(c, mesh.cell_area[c] * dissipation[c]);
               }
         }
       viscous_local += viscous;
@@ -464,7 +496,10 @@ namespace pbx
               const double        dn  = jx * nx + jy * ny; // [u].n
               const double        dt_ = jx * tx + jy * ty; // [u].t
               double              tn, tt;
+              const double        old_state = state[pair];
               law.traction(dn, dt_, state[pair], tn, tt);
+              if (contact && old_state < 1. && state[pair] >= 1.)
+                contact->register_failed_pair(k, pair); // hand over
               const double fx = w * (tn * nx + tt * tx);
               const double fy = w * (tn * ny + tt * ty);
               f[e[0]] += fx;
@@ -474,6 +509,19 @@ namespace pbx
               if (with_energy)
                 recoverable += 0.5 * w * (tn * dn + tt * dt_);
             }
+        }
+      // Contact and friction on failed faces and free surfaces; frictional
+      // heat to the temperature field (already split by eq. 17).
+      if (contact && contact->active())
+        {
+          contact->add_forces(u, f, with_energy);
+          for (unsigned int t = 0; t < 3; ++t)
+            friction_local[t] += contact->step_friction().work[t];
+          if (with_energy)
+            recoverable += contact->stored_energy();
+          if (heat)
+            for (const auto &h : contact->heat())
+              heat->add_node_heat(h.dof, h.heat);
         }
       if (with_energy)
         cohesive_recoverable_local = recoverable;
@@ -547,6 +595,14 @@ namespace pbx
           v[i]            = v_top;
         }
       external_work_local += work;
+
+      // Thermal step with the heat of this step (operator splitting); the
+      // cell temperatures feed the WLF shift of the next mechanical step.
+      if (heat)
+        {
+          heat->advance(dt);
+          heat->cell_temperatures(cell_temperature);
+        }
       current_time = t_new;
       ++n_steps;
       step_seconds += std::chrono::duration<double>(

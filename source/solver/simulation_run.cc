@@ -111,7 +111,9 @@ namespace pbx
             (law.dissipated_energy(lambda_max[2 * k]) +
              law.dissipated_energy(lambda_max[2 * k + 1]));
         }
-      local[7]          = viscous_local;
+      local[7] = viscous_local;
+      for (unsigned int t = 0; t < 3; ++t)
+        local[8 + t] = friction_local[t];
       const auto global = sum_over_processes(local, comm);
       Energies   e;
       e.external_work        = global[0];
@@ -120,6 +122,8 @@ namespace pbx
       e.cohesive_recoverable = global[3];
       e.fracture             = {{global[4], global[5], global[6]}};
       e.viscous              = global[7];
+      e.friction             = {{global[8], global[9], global[10]}};
+      e.thermal              = heat ? heat->total_heat() : 0.;
       return e;
     }
 
@@ -246,6 +250,9 @@ namespace pbx
       const HistoryPoint point = nominal_state();
       const Energies     e     = energies();
       history_points.push_back(point);
+      if (friction_onset_strain < 0 &&
+          e.friction[0] + e.friction[1] + e.friction[2] > 0)
+        friction_onset_strain = point.strain;
       if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
         return;
       stress_strain << point.time << ',' << point.strain << ',' << point.stress
@@ -321,7 +328,10 @@ namespace pbx
                                dealii::DataOut<2>::type_dof_data,
                                vector_interpretation);
       data_out.add_data_vector(phase, "phase");
-      data_out.add_data_vector(temperature, "temperature");
+      if (heat)
+        heat->add_to_data_out(data_out);
+      else
+        data_out.add_data_vector(temperature, "temperature");
       data_out.add_data_vector(sxx, "stress_xx");
       data_out.add_data_vector(syy, "stress_yy");
       data_out.add_data_vector(sxy, "stress_xy");
@@ -348,6 +358,19 @@ namespace pbx
           dealii::DataOutBase::write_pvd_record(pvd, solution_records);
         }
       write_cracks(cycle);
+      if (heat)
+        {
+          std::ofstream histogram;
+          if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+            {
+              histogram.open(output_directory + "/temperature_histogram.csv",
+                             cycle == 0 ? std::ios::out : std::ios::app);
+              histogram << std::setprecision(10);
+              if (cycle == 0)
+                histogram << Heat::TemperatureField::histogram_header() << '\n';
+            }
+          heat->write_histogram(histogram, current_time);
+        }
     }
 
     void
@@ -430,8 +453,14 @@ namespace pbx
     Simulation::write_summary(const double wall_time,
                               const bool   interrupted) const
     {
-      const auto     failed = failed_faces();
-      const Energies e      = energies();
+      const auto         failed = failed_faces();
+      const Energies     e      = energies();
+      std::ostringstream heat_summary;
+      if (heat)
+        heat->write_summary(heat_summary);
+      else
+        heat_summary << "max_temperature: " << loading.initial_temperature
+                     << "\n";
       if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
         return;
 
@@ -469,9 +498,11 @@ namespace pbx
       s << "peak_stress: " << peak.stress << "\n"
         << "strain_at_peak: " << peak.strain << "\n"
         << "prepeak_slope: " << slope << "\n"
-        << "friction_onset_strain: none\n"
-        << "max_temperature: " << loading.initial_temperature << "\n"
-        << "failed_faces_grain: " << failed[0] << "\n"
+        << "friction_onset_strain: "
+        << (friction_onset_strain < 0 ? std::string("none") :
+                                        format(friction_onset_strain))
+        << "\n"
+        << heat_summary.str() << "failed_faces_grain: " << failed[0] << "\n"
         << "failed_faces_matrix: " << failed[1] << "\n"
         << "failed_faces_interface: " << failed[2] << "\n"
         << "energy_residual_relative: " << residual_relative << "\n"

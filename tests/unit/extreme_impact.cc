@@ -1,6 +1,9 @@
 // Stiff and extreme: a 500 m/s impact on a two-phase specimen with eta0 =
 // 1e-4 (cohesive stiffness 10x the default) runs on the automatic step
-// without NaN and with an energy residual below 1 % of the external work.
+// without NaN and with an energy residual below 1 % of the external work
+// (mechanics alone, heat off). With heat conduction and the WLF coupling it
+// stays finite, the heat in the field equals the viscous work, and the
+// residual stays below 2 % (broken faces carry no contact by default yet).
 
 #include "../simulation_helper.h"
 #include "../tests.h"
@@ -11,8 +14,12 @@ using pbx_tests::rounded;
 int
 main(int argc, char **argv)
 {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  for (const std::string sides : {"confined", "unconfined"})
+  dealii::Utilities::MPI::MPI_InitFinalize  mpi(argc, argv, 1);
+  const std::pair<std::string, std::string> cases[] = {{"confined", "off"},
+                                                       {"unconfined", "off"},
+                                                       {"confined",
+                                                        "conduction"}};
+  for (const auto &[sides, heat_mode] : cases)
     {
       pbx_tests::SimulationFromText s(
         "subsection Geometry\n set Side length = 0.6e-3\n"
@@ -23,20 +30,30 @@ main(int argc, char **argv)
         "subsection Loading\n set Lateral sides = " +
         sides +
         "\n set Impact velocity = 500\n set Ramp time = 2e-8\nend\n"
-        "subsection Output\n set Test mode = true\nend\n");
+        "subsection Heat\n set Mode = " +
+        heat_mode + "\nend\nsubsection Output\n set Test mode = true\nend\n");
       s->advance_to(1.2e-7);
-      const auto   e      = s->energies();
-      const auto   state  = s->nominal_state();
-      const auto   failed = s->failed_faces();
-      const double W      = e.external_work;
-      std::cout << sides << ": strain " << rounded(100 * state.strain, 4)
+      const auto        e      = s->energies();
+      const auto        state  = s->nominal_state();
+      const auto        failed = s->failed_faces();
+      const double      W      = e.external_work;
+      const std::string name   = sides + ", heat " + heat_mode;
+      std::cout << name << ": strain " << rounded(100 * state.strain, 4)
                 << " %, failed faces " << failed[0] + failed[1] + failed[2]
                 << ", residual/W = " << rounded(e.residual() / W, 2) << "\n";
       check(std::isfinite(state.stress) && std::isfinite(e.kinetic) &&
               std::isfinite(e.strain_energy),
-            sides + ": finite");
-      check(std::abs(e.residual()) < 0.01 * W,
-            sides + ": |residual| < 1 % of the external work");
+            name + ": finite");
+      if (heat_mode == "off")
+        check(std::abs(e.residual()) < 0.01 * W,
+              name + ": |residual| < 1 % of the external work");
+      else
+        {
+          check(std::abs(e.thermal - e.viscous) < 1e-9 * e.viscous,
+                name + ": the heat in the field is the viscous work");
+          check(std::abs(e.residual()) < 0.02 * W,
+                name + ": |residual| < 2 % of the external work");
+        }
     }
   return pbx_tests::exit_code();
 }

@@ -2,6 +2,10 @@
 #define pbx_solver_simulation_h
 
 #include <pbx/cohesive/bilinear_law.h>
+#include <pbx/contact/contact_surfaces.h>
+#include <pbx/contact/flat_mesh_view.h>
+#include <pbx/contact/friction_law.h>
+#include <pbx/heat/temperature_field.h>
 #include <pbx/material/bulk_law.h>
 #include <pbx/mesh/crossed_mesh.h>
 #include <pbx/microstructure/microstructure.h>
@@ -266,11 +270,15 @@ namespace pbx
       dealii::DoFHandler<2>                                dof_handler;
 
       // Flat data of the time loop
-      FlatMesh       mesh;
-      StableTimeStep stable_step;
-      double         dt           = 0;
-      double         current_time = 0;
-      unsigned int   n_steps      = 0;
+      FlatMesh                                  mesh;
+      Heat::Parameters                          heat_parameters;
+      std::unique_ptr<Heat::TemperatureField>   heat; // null with Mode = off
+      std::unique_ptr<Contact::ContactLaws>     contact_laws;
+      std::unique_ptr<Contact::ContactSurfaces> contact; // null if disabled
+      StableTimeStep                            stable_step;
+      double                                    dt           = 0;
+      double                                    current_time = 0;
+      unsigned int                              n_steps      = 0;
 
       Vector                     displacement, velocity, force, mass;
       std::vector<double>        inverse_mass; // owned dofs
@@ -287,9 +295,11 @@ namespace pbx
       std::string                input_text;
 
       // Ledger (local sums, summed over processes on demand)
-      double external_work_local        = 0;
-      double viscous_local              = 0;
-      double cohesive_recoverable_local = 0;
+      double                external_work_local        = 0;
+      double                viscous_local              = 0;
+      double                cohesive_recoverable_local = 0;
+      std::array<double, 3> friction_local             = {{0, 0, 0}};
+      double                friction_onset_strain      = -1; // none yet
 
       // Wall time spent in the steps, and in their cell and face loops (s).
       double step_seconds = 0, cell_seconds = 0, face_seconds = 0;

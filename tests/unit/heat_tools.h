@@ -1,0 +1,79 @@
+#ifndef pbx_tests_heat_tools_h
+#define pbx_tests_heat_tools_h
+
+// A mechanical mesh and its flat arrays without the mechanics, for the tests
+// of the temperature field: the set-up sequence of Simulation::setup with
+// the phase of every triangle from a function of its centroid.
+
+#include <pbx/heat/temperature_field.h>
+#include <pbx/mesh/crossed_mesh.h>
+#include <pbx/solver/flat_mesh.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_system.h>
+
+#include <functional>
+#include <memory>
+
+namespace pbx_tests
+{
+  struct HeatMesh
+  {
+    dealii::parallel::fullydistributed::Triangulation<2> tria;
+    dealii::FESystem<2>                                  fe;
+    dealii::DoFHandler<2>                                dof_handler;
+    pbx::Solver::FlatMesh                                flat;
+    double                                               side_length;
+
+    /**
+     * n x n crossed squares on [0, L]^2; @p is_grain(x, y) of the centroid
+     * gives the phase (material id 1 grain, 0 binder).
+     */
+    HeatMesh(const double                                           L,
+             const unsigned int                                     n,
+             const bool                                             periodic,
+             const std::function<bool(const double, const double)> &is_grain,
+             const MPI_Comm comm = MPI_COMM_WORLD)
+      : tria(comm)
+      , fe(dealii::FE_SimplexDGP<2>(1), 2)
+      , side_length(L)
+    {
+      dealii::Triangulation<2> serial;
+      pbx::Mesh::make_crossed_square(serial, L, n);
+      for (const auto &cell : serial.active_cell_iterators())
+        {
+          const dealii::Point<2> c = cell->center();
+          cell->set_material_id(is_grain(c[0], c[1]) ? 1 : 0);
+        }
+      if (periodic)
+        pbx::Mesh::make_periodic_in_x(serial);
+      pbx::Mesh::distribute(serial, tria, periodic);
+      dof_handler.reinit(tria);
+      dof_handler.distribute_dofs(fe);
+      flat.build(dof_handler, L, false);
+    }
+
+    ~HeatMesh()
+    {
+      dof_handler.clear();
+    }
+  };
+
+  /** Binder (Estane) and grain (HMX) of the paper's Table 1. */
+  inline std::array<double, 2>
+  densities()
+  {
+    return {{900., 1580.}};
+  }
+
+  inline std::array<double, 2>
+  specific_heats()
+  {
+    return {{1500., 1254.}};
+  }
+} // namespace pbx_tests
+
+#endif
