@@ -37,6 +37,9 @@ namespace pbx
     {
       constexpr unsigned char failed_flag   = 1;
       constexpr unsigned char released_flag = 2;
+      /** Handed over since the last call: the friction state starts from
+       * the current tangential separation. */
+      constexpr unsigned char new_flag = 4;
 
       /** Tolerance on the segment parameter xi of a node-to-segment
        * contact. */
@@ -326,7 +329,7 @@ namespace pbx
               register_face(k);
               it = face_index.find(k);
             }
-          pair_flags[2 * it->second + entry % 2] |= failed_flag;
+          pair_flags[2 * it->second + entry % 2] |= failed_flag | new_flag;
         }
       pending.clear();
       if (segments.size() == first_segment)
@@ -409,47 +412,95 @@ namespace pbx
               const double        dn    = jx * nx + jy * ny;
               const double        dt    = jx * tx + jy * ty;
               FrictionState      &state = pair_states[2 * r + pair];
-              Slave              &minus = slaves[pair_slave_base[r] + pair];
-              Slave              &plus  = slaves[pair_slave_base[r] + 2 + pair];
-              // Where each node of the pair touched the partner side at the
-              // last evaluation, as a parameter along the partner segment
-              // (minus: from b- to a-, plus: from a+ to b+).
-              const double       length        = 2 * w;
+              if (flags[pair] & new_flag)
+                {
+                  // The tangential separation reached while the face failed
+                  // is not frictional slip.
+                  flags[pair] &= ~new_flag;
+                  state.tangential_separation = dt;
+                  state.tangential_traction   = 0;
+                }
+              Slave             &minus  = slaves[pair_slave_base[r] + pair];
+              Slave             &plus   = slaves[pair_slave_base[r] + 2 + pair];
+              const double       length = 2 * w;
               const unsigned int minus_segment = pair_segment_base[r];
               const unsigned int plus_segment  = minus_segment + 1;
               if (std::abs(dt) > release * length)
                 {
                   if (!(flags[pair] & released_flag))
                     {
+                      // Each node continues against the partner side from
+                      // the material point it touched at the last
+                      // evaluation, placed so that its slip in this call is
+                      // the increment of the pair's tangential separation.
                       flags[pair] |= released_flag;
-                      const double old = state.tangential_separation / length;
-                      minus.tau = plus.tau = state.tangential_traction;
-                      minus.master         = plus_segment;
-                      plus.master          = minus_segment;
-                      minus.shift = plus.shift = 0;
-                      minus.xi                 = pair == 0 ? -old : 1 - old;
-                      plus.xi                  = pair == 0 ? 1 - old : -old;
+                      const double increment = dt - state.tangential_separation;
+                      for (Slave *s : {&minus, &plus})
+                        {
+                          const unsigned int master =
+                            s == &minus ? plus_segment : minus_segment;
+                          const Segment &m  = segments[master];
+                          const double   x1 = m.X[0] + u[m.dofs[0]];
+                          const double   y1 = m.X[1] + u[m.dofs[1]];
+                          const double   ex = m.X[2] + u[m.dofs[2]] - x1;
+                          const double   ey = m.X[3] + u[m.dofs[3]] - y1;
+                          const double   l2 = ex * ex + ey * ey;
+                          const double   xi =
+                            ((s->X[0] + u[s->dofs[0]] - x1) * ex +
+                             (s->X[1] + u[s->dofs[1]] - y1) * ey) /
+                            l2;
+                          s->shift  = 0;
+                          s->master = master;
+                          s->tau    = state.tangential_traction;
+                          s->xi     = xi + increment / std::sqrt(l2);
+                        }
                     }
                   continue;
                 }
               if (flags[pair] & released_flag)
                 {
+                  // Back to the pair: its tangential traction is the mean of
+                  // the two nodes' (zero for a node out of contact), the
+                  // stick energy lost by averaging is released, and the
+                  // increment of this call is the slip of the nodes since
+                  // their last contact points.
                   flags[pair] &= ~released_flag;
-                  unsigned int n   = 0;
-                  double       tau = 0;
+                  double       tau = 0, energy = 0, slip = 0;
+                  unsigned int n = 0;
                   for (const Slave *s : {&minus, &plus})
                     if (s->master != invalid)
                       {
-                        tau += s->tau;
+                        tau += 0.5 * s->tau;
+                        energy += 0.5 * w * law.tangential_energy(s->tau);
+                        const Segment &o = segments[s->master];
+                        const double   cx =
+                          (1 - s->xi) * (o.X[0] + u[o.dofs[0]]) +
+                          s->xi * (o.X[2] + u[o.dofs[2]]) + s->shift;
+                        const double cy =
+                          (1 - s->xi) * (o.X[1] + u[o.dofs[1]]) +
+                          s->xi * (o.X[3] + u[o.dofs[3]]);
+                        const double along =
+                          (s->X[0] + u[s->dofs[0]] - cx) * tx +
+                          (s->X[1] + u[s->dofs[1]] - cy) * ty;
+                        slip += s == &minus ? along : -along;
                         ++n;
                       }
-                  state.tangential_traction = n > 0 ? tau / n : 0.;
-                  // Continue from the last contact point of the minus node
-                  // if it was on the partner segment.
-                  state.tangential_separation =
-                    minus.master == plus_segment && minus.shift == 0. ?
-                      (pair == 0 ? -minus.xi : 1 - minus.xi) * length :
-                      dt;
+                  const double released =
+                    energy - w * law.tangential_energy(tau);
+                  if (released > 0.)
+                    {
+                      book(type, released);
+                      double h_minus, h_plus;
+                      partition.split(released,
+                                      pair_phase[2 * r],
+                                      pair_phase[2 * r + 1],
+                                      h_minus,
+                                      h_plus);
+                      add_heat(e[0], h_minus);
+                      add_heat(e[2], h_plus);
+                    }
+                  state.tangential_traction   = tau;
+                  state.tangential_separation = n > 0 ? dt + slip / n : dt;
                   minus.master = plus.master = invalid;
                   minus.tau = plus.tau = 0;
                 }

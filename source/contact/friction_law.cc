@@ -64,9 +64,9 @@ namespace pbx
         "Whether failed cohesive faces and free surfaces resist "
         "interpenetration and rub with Coulomb friction. Nothing is "
         "allocated or computed for contact before the first face fails. "
-        "Off by default for now: in the 3 mm default scene the frictional "
-        "work booked is not yet removed from the mechanical energy (the "
-        "residual equals minus the friction), see doc/contact.md.");
+        "Off by default for now: with Friction coefficient = 0 a 500 m/s "
+        "impact becomes unstable once faces fail (energy residual grows "
+        "without bound), see doc/contact.md.");
       prm.declare_entry(
         "Search margin",
         "0.25",

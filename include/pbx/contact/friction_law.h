@@ -139,6 +139,14 @@ namespace pbx
                  0.;
       }
 
+      /** Elastic energy per unit area (J/m^2) of the stick spring at
+       * @p tau. */
+      inline double
+      tangential_energy(const double tau) const
+      {
+        return 0.5 * tau * tau * inv_kt;
+      }
+
       /** Largest penalty, the stiffness the stable step has to cover. */
       double
       stiffness() const
