@@ -485,8 +485,18 @@ namespace pbx
                       break;
                     }
                   // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without
-                  // cancellation for small x.
+                  // cancellation for small x. Below x = 1e-4 (the slow
+                  // branches) four Taylor terms are exact to round-off
+                  // (remainder below x^4/24 < 5e-18) and cost no exp.
                   double one_minus_gamma;
+                  if (x < 1e-4)
+                    {
+                      gamma[i] = 1. - x * (1. - x * (0.5 - x * (1. / 6.)));
+                      stiffness[i] =
+                        two_moduli[i] *
+                        (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.))));
+                      continue;
+                    }
                   if (x < 0.5)
                     {
                       const double em = std::expm1(-x);
