@@ -102,12 +102,6 @@ namespace pbx
                     "Heat: Histogram bin width must be positive (K)."));
     }
 
-    double
-    ThermalProperties::effusivity() const
-    {
-      return std::sqrt(conductivity * density * specific_heat);
-    }
-
     // ---------------------------------------------------------------------
     // Set-up
     // ---------------------------------------------------------------------
@@ -371,18 +365,6 @@ namespace pbx
     // ---------------------------------------------------------------------
     // Time stepping
     // ---------------------------------------------------------------------
-
-    std::pair<double, double>
-    TemperatureField::split_frictional_heat(const double             q,
-                                            const ThermalProperties &m1,
-                                            const ThermalProperties &m2)
-    {
-      const double e1 = m1.effusivity(), e2 = m2.effusivity();
-      if (e1 + e2 == 0)
-        return {0.5 * q, 0.5 * q};
-      const double q1 = q * e1 / (e1 + e2);
-      return {q1, q - q1};
-    }
 
     void
     TemperatureField::unmapped_node(const unsigned int mechanical_x_dof) const

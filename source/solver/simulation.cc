@@ -283,11 +283,11 @@ namespace pbx
       mesh.build(dof_handler, geometry.side_length, loading.sliding_bottom);
       if (contact_laws->enabled)
         {
-          std::array<Contact::ThermalProperties, 2> thermal;
+          std::array<Heat::ThermalProperties, 2> thermal;
           for (unsigned int p = 0; p < 2; ++p)
-            thermal[p] = {heat_parameters.conductivity[p],
-                          phases[p].density,
-                          phases[p].specific_heat};
+            thermal[p] = {phases[p].density,
+                          phases[p].specific_heat,
+                          heat_parameters.conductivity[p]};
           contact = std::make_unique<Contact::ContactSurfaces>(
             *contact_laws,
             Contact::make_mesh_view(mesh,

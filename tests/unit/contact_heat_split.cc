@@ -19,9 +19,9 @@ int
 main()
 {
   std::cout << std::setprecision(8);
-  // binder (phase 0), grain (phase 1): k (W/(m K)), rho (kg/m^3), c
+  // binder (phase 0), grain (phase 1): rho (kg/m^3), c (J/(kg K)), k
   const std::array<ThermalProperties, 2> phases = {
-    {{0.14, 900., 1500.}, {0.40, 1580., 1254.}}};
+    {{900., 1500., 0.14}, {1580., 1254., 0.40}}};
   const HeatPartition partition(phases);
   const double ratio = std::sqrt(0.14 * 900. * 1500. / (0.40 * 1580. * 1254.));
   double       h1, h2;

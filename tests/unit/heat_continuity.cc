@@ -109,10 +109,10 @@ namespace
           // minus side phase from its cell, the other side is the other phase
           const bool minus_grain =
             flat.face_cells[2 * k] >= static_cast<int>(flat.phase_begin[1]);
-          const auto split = pbx::Heat::TemperatureField::split_frictional_heat(
-            1e-3,
-            minus_grain ? grain : binder,
-            minus_grain ? binder : grain);
+          const auto split =
+            pbx::Heat::split_frictional_heat(1e-3,
+                                             minus_grain ? grain : binder,
+                                             minus_grain ? binder : grain);
           field.add_face_heat(k, split.first, split.second);
           for (unsigned int pair = 0; pair < 2; ++pair)
             {

@@ -15,12 +15,12 @@ using pbx_tests::rounded;
 int
 main()
 {
-  using pbx::Heat::TemperatureField;
+  using pbx::Heat::split_frictional_heat;
   using pbx::Heat::ThermalProperties;
   const ThermalProperties hmx{1580, 1254, 0.40}, estane{900, 1500, 0.14};
   const double            Q = 1.7e-3;
 
-  const auto   split = TemperatureField::split_frictional_heat(Q, hmx, estane);
+  const auto   split = split_frictional_heat(Q, hmx, estane);
   const double ratio = std::sqrt(0.40 * 1580 * 1254 / (0.14 * 900 * 1500));
   std::cout << "effusivity HMX " << rounded(hmx.effusivity(), 5) << ", Estane "
             << rounded(estane.effusivity(), 5) << " J/(m^2 K s^0.5)\n"
@@ -31,16 +31,15 @@ main()
         "Q_1 / Q_2 = sqrt(k1 rho1 c1 / (k2 rho2 c2))");
   check(split.first + split.second == Q, "Q_1 + Q_2 = Q exactly");
 
-  const auto same = TemperatureField::split_frictional_heat(Q, hmx, hmx);
+  const auto same = split_frictional_heat(Q, hmx, hmx);
   check(same.first == 0.5 * Q && same.second == 0.5 * Q,
         "identical materials: half each");
-  const auto swapped = TemperatureField::split_frictional_heat(Q, estane, hmx);
+  const auto swapped = split_frictional_heat(Q, estane, hmx);
   check(pbx_tests::relative_error(swapped.first, split.second) < 1e-15 &&
           pbx_tests::relative_error(swapped.second, split.first) < 1e-15,
         "swapping the materials swaps the parts");
   const ThermalProperties insulator{900, 1500, 0};
-  const auto              one_sided =
-    TemperatureField::split_frictional_heat(Q, hmx, insulator);
+  const auto              one_sided = split_frictional_heat(Q, hmx, insulator);
   check(one_sided.first == Q && one_sided.second == 0,
         "a side with k = 0 takes nothing");
 

@@ -2,6 +2,7 @@
 #define pbx_contact_heat_partition_h
 
 #include <pbx/cohesive/bilinear_law.h>
+#include <pbx/heat/thermal_properties.h>
 
 #include <array>
 #include <cmath>
@@ -10,20 +11,7 @@ namespace pbx
 {
   namespace Contact
   {
-    /** Thermal properties of a phase, for the split of frictional heat. */
-    struct ThermalProperties
-    {
-      double conductivity  = 0; //!< k (W/(m K))
-      double density       = 0; //!< rho (kg/m^3)
-      double specific_heat = 0; //!< c (J/(kg K))
-
-      /** Thermal effusivity sqrt(k rho c) (J/(m^2 K s^1/2)). */
-      double
-      effusivity() const
-      {
-        return std::sqrt(conductivity * density * specific_heat);
-      }
-    };
+    using Heat::ThermalProperties;
 
     /**
      * The split of frictional heat between the two sides of a contact (paper
@@ -44,10 +32,11 @@ namespace pbx
       /** From the properties of phase 0 (binder) and phase 1 (grain). */
       explicit HeatPartition(const std::array<ThermalProperties, 2> &phases)
       {
-        const double e0 = phases[0].effusivity(), e1 = phases[1].effusivity();
+        const auto split =
+          Heat::split_frictional_heat(1., phases[0], phases[1]);
         fraction[0][0] = fraction[1][1] = 0.5;
-        fraction[0][1]                  = e0 / (e0 + e1);
-        fraction[1][0]                  = e1 / (e0 + e1);
+        fraction[0][1]                  = split.first;
+        fraction[1][0]                  = split.second;
       }
 
       /** Fraction of the heat that goes to a side of @p phase when the other

@@ -1,6 +1,7 @@
 #ifndef pbx_heat_temperature_field_h
 #define pbx_heat_temperature_field_h
 
+#include <pbx/heat/thermal_properties.h>
 #include <pbx/solver/flat_mesh.h>
 
 #include <deal.II/base/function.h>
@@ -59,18 +60,6 @@ namespace pbx
 
       void
       parse_parameters(dealii::ParameterHandler &prm);
-    };
-
-    /** Thermal properties of one phase. */
-    struct ThermalProperties
-    {
-      double density       = 0; //!< rho (kg/m^3)
-      double specific_heat = 0; //!< c (J/(kg K))
-      double conductivity  = 0; //!< k (W/(m K))
-
-      /** Thermal effusivity sqrt(k rho c) (J/(m^2 K s^(1/2))). */
-      double
-      effusivity() const;
     };
 
     /** Hot-spot statistics at one threshold. */
@@ -190,16 +179,6 @@ namespace pbx
         heat_increment.begin()[i] += q;
         added_heat_local += q;
       }
-
-      /**
-       * Eq. 17: the parts (Q_1, Q_2) of a frictional heat @p q generated
-       * between materials @p m1 and @p m2, Q_1 + Q_2 = q and
-       * Q_1 / Q_2 = sqrt(k_1 rho_1 c_1 / (k_2 rho_2 c_2)).
-       */
-      static std::pair<double, double>
-      split_frictional_heat(const double             q,
-                            const ThermalProperties &m1,
-                            const ThermalProperties &m2);
 
       /**
        * Apply the heat added since the last call (collective), then
