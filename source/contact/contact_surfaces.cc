@@ -445,14 +445,20 @@ namespace pbx
                           const double   ex = m.X[2] + u[m.dofs[2]] - x1;
                           const double   ey = m.X[3] + u[m.dofs[3]] - y1;
                           const double   l2 = ex * ex + ey * ey;
-                          const double   xi =
-                            ((s->X[0] + u[s->dofs[0]] - x1) * ex +
-                             (s->X[1] + u[s->dofs[1]] - y1) * ey) /
-                            l2;
-                          s->shift  = 0;
-                          s->master = master;
-                          s->tau    = state.tangential_traction;
-                          s->xi     = xi + increment / std::sqrt(l2);
+                          const double   rx = s->X[0] + u[s->dofs[0]] - x1;
+                          const double   ry = s->X[1] + u[s->dofs[1]] - y1;
+                          const double   xi = (rx * ex + ry * ey) / l2;
+                          // The penetration it starts with is the pair's,
+                          // whatever the geometric gap (offset: see
+                          // slave_forces()).
+                          const double gap =
+                            (rx * ey - ry * ex) / std::sqrt(l2);
+                          s->offset      = std::min(0., gap - std::min(0., dn));
+                          s->penetration = gap - s->offset;
+                          s->shift       = 0;
+                          s->master      = master;
+                          s->tau         = state.tangential_traction;
+                          s->xi          = xi + increment / std::sqrt(l2);
                         }
                     }
                   continue;
@@ -509,6 +515,7 @@ namespace pbx
               if (tn != 0.)
                 {
                   ++n_closed_pairs;
+                  max_penetration = std::max(max_penetration, -dn);
                   const double fx = w * (tn * nx + tt * tx);
                   const double fy = w * (tn * ny + tt * ty);
                   f[e[0]] += fx;
@@ -554,9 +561,17 @@ namespace pbx
           const double ony =
             -((own.X[2] + u[own.dofs[2]]) - (own.X[0] + u[own.dofs[0]]));
 
+          // The closest facing segment (distance to its closest point); the
+          // slave penetrates when it lies behind that segment, within its
+          // ends. Judging penetration against the closest surface point,
+          // not against every segment the slave is behind, keeps a node
+          // near a corner or a crack junction from "finding" a segment
+          // several micrometres behind it whose line it has crossed far
+          // from the material.
           unsigned int best = invalid;
           double best_gap = 0, best_xi = 0, best_shift = 0, bx1 = 0, by1 = 0,
-                 bex = 0, bey = 0;
+                 bex = 0, bey = 0,
+                 best_distance = std::numeric_limits<double>::max();
           for (const Candidate &c : candidates[s])
             {
               const Segment &m  = segments[c.segment];
@@ -564,29 +579,37 @@ namespace pbx
               const double   y1 = m.X[1] + u[m.dofs[1]];
               const double   ex = m.X[2] + u[m.dofs[2]] + c.shift - x1;
               const double   ey = m.X[3] + u[m.dofs[3]] - y1;
-              const double   l2 = ex * ex + ey * ey;
-              const double   rx = xs - x1, ry = ys - y1;
-              const double   xi = (rx * ex + ry * ey) / l2;
-              if (xi < -xi_tolerance || xi > 1 + xi_tolerance)
-                continue;
               // Outward normal of the segment: right normal of e.
               if (onx * ey - ony * ex >= 0.)
                 continue; // not facing the slave's surface
+              const double l2 = ex * ex + ey * ey;
+              const double rx = xs - x1, ry = ys - y1;
+              const double xi = (rx * ex + ry * ey) / l2;
+              const double xc = std::min(1., std::max(0., xi));
+              const double dx = rx - xc * ex, dy = ry - xc * ey;
               const double gap = (rx * ey - ry * ex) / std::sqrt(l2);
-              if (gap >= 0. || gap < -margin)
-                continue;
-              if (best == invalid || gap > best_gap)
+              // distance, and among equally close segments (a shared end)
+              // the one the slave projects into
+              const double distance =
+                dx * dx + dy * dy +
+                (xi < -xi_tolerance || xi > 1 + xi_tolerance ? 1e-12 * l2 : 0.);
+              if (distance < best_distance)
                 {
-                  best       = c.segment;
-                  best_gap   = gap;
-                  best_xi    = xi;
-                  best_shift = c.shift;
-                  bx1        = x1;
-                  by1        = y1;
-                  bex        = ex;
-                  bey        = ey;
+                  best_distance = distance;
+                  best          = c.segment;
+                  best_gap      = gap;
+                  best_xi       = xi;
+                  best_shift    = c.shift;
+                  bx1           = x1;
+                  by1           = y1;
+                  bex           = ex;
+                  bey           = ey;
                 }
             }
+          if (best != invalid &&
+              (best_xi < -xi_tolerance || best_xi > 1 + xi_tolerance ||
+               best_gap >= 0. || best_gap < -margin))
+            best = invalid;
 
           const double W = 0.5 * v.weight;
           if (best == invalid)
@@ -606,7 +629,9 @@ namespace pbx
                     }
                   v.master = invalid;
                 }
-              v.tau = 0;
+              v.tau         = 0;
+              v.offset      = 0;
+              v.penetration = 0;
               continue;
             }
 
@@ -625,17 +650,34 @@ namespace pbx
               slip = (bx1 + best_xi * bex - cx) * tx +
                      (by1 + best_xi * bey - cy) * ty;
             }
+          // A slave that enters contact already behind the segment (its
+          // node pair slid with the faces only approximately in contact, or
+          // it comes from a far side), or that passes a kink of the master
+          // surface onto a segment it is deeper behind, would be pushed out
+          // with penalty energy made from nothing. The resisted penetration
+          // g - offset therefore starts where it was (zero on first
+          // contact, the last one on a change of segment); the offset
+          // shrinks as the slave comes out, so the stored energy
+          // 0.5 k (g - offset)^2 never jumps.
+          if (v.master == invalid)
+            v.offset = best_gap;
+          else if (best != v.master)
+            v.offset = std::min(0., best_gap - v.penetration);
+          v.offset                = std::min(0., std::max(v.offset, best_gap));
+          const double g          = best_gap - v.offset;
+          v.penetration           = g;
           const double       xi   = std::min(1., std::max(0., best_xi));
           const Segment     &m    = segments[best];
           const unsigned int type = Cohesive::interface_type(v.phase, m.phase);
           const FrictionLaw &law  = laws.law(type);
           double             tn, tt;
           const double       work =
-            W * law.traction_increment(best_gap, -slip, v.tau, tn, tt);
+            W * law.traction_increment(g, -slip, v.tau, tn, tt);
           v.master = best;
           v.xi     = best_xi;
           v.shift  = best_shift;
           ++n_closed_slaves;
+          max_penetration = std::max(max_penetration, -best_gap);
 
           // n = -n_out = (-t_y, t_x): from the slave towards the segment's
           // material, the minus-to-plus direction of the pair convention.
@@ -649,7 +691,7 @@ namespace pbx
           f[m.dofs[2]] -= xi * fx;
           f[m.dofs[3]] -= xi * fy;
           if (with_energy)
-            stored += W * law.stored_energy(best_gap, v.tau);
+            stored += W * law.stored_energy(g, v.tau);
           if (work > 0.)
             {
               book(type, work);
@@ -670,6 +712,7 @@ namespace pbx
       friction       = FrictionLedger();
       stored         = 0;
       n_closed_pairs = n_active_slaves = n_closed_slaves = 0;
+      max_penetration                                    = 0;
       if (heat_wanted)
         node_heat.clear();
       if (!active())
@@ -690,10 +733,11 @@ namespace pbx
       s.slaves   = slaves.size();
       for (const auto &c : candidates)
         s.candidates += c.size();
-      s.closed_pairs  = n_closed_pairs;
-      s.active_slaves = n_active_slaves;
-      s.closed_slaves = n_closed_slaves;
-      s.rebuilds      = n_rebuilds;
+      s.closed_pairs    = n_closed_pairs;
+      s.max_penetration = max_penetration;
+      s.active_slaves   = n_active_slaves;
+      s.closed_slaves   = n_closed_slaves;
+      s.rebuilds        = n_rebuilds;
       return s;
     }
 

@@ -49,13 +49,22 @@ namespace pbx
                         "Thermal conductivity k of the grains (not in the "
                         "paper; an assumption for HMX). Units: W/(m K).");
       prm.declare_entry(
-        "Conduction interval",
+        "Thermal step interval",
         "1e-8",
         dealii::Patterns::Double(0),
-        "Conduction is applied once this much time has accumulated over the "
-        "mechanical steps, as one explicit step over that time (sub-cycled "
-        "when it exceeds the stable step); 0: after every mechanical step. "
-        "Sources are applied at every step regardless. Units: s.");
+        "The thermal step is taken once this much time has accumulated over "
+        "the mechanical steps: the heat of those steps is added, then "
+        "conduction acts over that time (sub-cycled below its stable step), "
+        "and the cell temperatures that set the WLF shift of the binder are "
+        "refreshed. 0: after every mechanical step. Units: s.");
+      prm.declare_entry(
+        "Maximum lag",
+        "0.25",
+        dealii::Patterns::Double(0),
+        "The thermal step is taken before the interval has passed as soon "
+        "as the heat waiting for it would raise some vertex by more than "
+        "this, which bounds how far the temperatures (and the WLF shift) lag "
+        "behind the heat produced. 0: no such limit. Units: K.");
       prm.declare_entry(
         "Safety factor",
         "0.9",
@@ -82,15 +91,16 @@ namespace pbx
     Parameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Heat");
-      const std::string m = prm.get("Mode");
-      mode                = (m == "off"       ? Mode::off :
-                             m == "adiabatic" ? Mode::adiabatic :
-                                                Mode::conduction);
-      conductivity        = {{prm.get_double("Binder conductivity"),
-                              prm.get_double("Grain conductivity")}};
-      conduction_interval = prm.get_double("Conduction interval");
-      safety_factor       = prm.get_double("Safety factor");
-      histogram_bin_width = prm.get_double("Histogram bin width");
+      const std::string m   = prm.get("Mode");
+      mode                  = (m == "off"       ? Mode::off :
+                               m == "adiabatic" ? Mode::adiabatic :
+                                                  Mode::conduction);
+      conductivity          = {{prm.get_double("Binder conductivity"),
+                                prm.get_double("Grain conductivity")}};
+      thermal_step_interval = prm.get_double("Thermal step interval");
+      maximum_lag           = prm.get_double("Maximum lag");
+      safety_factor         = prm.get_double("Safety factor");
+      histogram_bin_width   = prm.get_double("Histogram bin width");
       hot_spot_thresholds.clear();
       for (const std::string &s :
            dealii::Utilities::split_string_list(prm.get("Hot spot thresholds")))
@@ -339,6 +349,13 @@ namespace pbx
         }
       capacity.compress(dealii::VectorOperation::add);
       flux.compress(dealii::VectorOperation::add);
+      capacity.update_ghost_values();
+      inverse_capacity_local.assign(capacity.locally_owned_size() +
+                                      partitioner->n_ghost_indices(),
+                                    0.);
+      for (unsigned int i = 0; i < inverse_capacity_local.size(); ++i)
+        if (capacity.local_element(i) > 0)
+          inverse_capacity_local[i] = 1. / capacity.local_element(i);
       const unsigned int n_owned = partitioner->locally_owned_size();
       inverse_capacity.assign(n_owned, 0.);
       double limit = std::numeric_limits<double>::max();
@@ -354,11 +371,13 @@ namespace pbx
       tau_max = prm.safety_factor * dealii::Utilities::MPI::min(limit, comm);
       flux    = 0;
 
-      theta            = 0;
-      heat_increment   = 0;
-      pending_time     = 0;
-      added_heat_local = 0;
-      n_substeps       = 0;
+      theta              = 0;
+      heat_increment     = 0;
+      pending_time       = 0;
+      added_heat_local   = 0;
+      applied_heat_local = 0;
+      n_substeps         = 0;
+      n_thermal_steps    = 0;
       update_ghosts();
     }
 
@@ -387,8 +406,31 @@ namespace pbx
         t[copy.first] = t[copy.second];
     }
 
-    void
+    bool
     TemperatureField::advance(const double dt)
+    {
+      pending_time += dt;
+      bool due = pending_time >= prm.thermal_step_interval * (1 - 1e-12);
+      if (!due && prm.maximum_lag > 0)
+        {
+          // The rise the waiting heat would make, from this process's
+          // share of it (at a vertex shared with another process a part of
+          // the heat sits there).
+          const double     *q    = heat_increment.begin();
+          double            rise = 0;
+          const std::size_t n    = inverse_capacity_local.size();
+          for (std::size_t i = 0; i < n; ++i)
+            rise = std::max(rise, q[i] * inverse_capacity_local[i]);
+          due = dealii::Utilities::MPI::max(rise, comm) > prm.maximum_lag;
+        }
+      if (!due)
+        return false;
+      thermal_step();
+      return true;
+    }
+
+    void
+    TemperatureField::thermal_step()
     {
       heat_increment.compress(dealii::VectorOperation::add);
       double           *t = theta.begin(), *q = heat_increment.begin();
@@ -398,27 +440,12 @@ namespace pbx
           t[i] += q[i] * inverse_capacity[i];
           q[i] = 0;
         }
-      if (prm.mode == Mode::conduction)
-        {
-          pending_time += dt;
-          if (pending_time >= prm.conduction_interval * (1 - 1e-12))
-            {
-              conduct(pending_time);
-              pending_time = 0;
-            }
-        }
-      update_ghosts();
-    }
-
-    void
-    TemperatureField::flush_conduction()
-    {
+      applied_heat_local = added_heat_local;
       if (prm.mode == Mode::conduction && pending_time > 0)
-        {
-          conduct(pending_time);
-          pending_time = 0;
-          update_ghosts();
-        }
+        conduct(pending_time);
+      pending_time = 0;
+      ++n_thermal_steps;
+      update_ghosts();
     }
 
     void
@@ -431,8 +458,7 @@ namespace pbx
       const std::size_t  n_owned = inverse_capacity.size();
       for (unsigned long s = 0; s < static_cast<unsigned long>(n_steps); ++s)
         {
-          if (s > 0)
-            update_ghosts();
+          update_ghosts(); // the sources or the last sub-step changed T
           const double *T = theta.begin();
           double       *F = flux.begin();
           for (unsigned int c = 0; c < n_cells; ++c)
@@ -483,7 +509,9 @@ namespace pbx
       const std::size_t n   = inverse_capacity.size();
       for (std::size_t i = 0; i < n; ++i)
         sum += capacity.local_element(i) * theta.local_element(i);
-      return dealii::Utilities::MPI::sum(sum, comm);
+      return dealii::Utilities::MPI::sum(sum + (added_heat_local -
+                                                applied_heat_local),
+                                         comm);
     }
 
     double
@@ -684,7 +712,8 @@ namespace pbx
       if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
         return;
       out << "max_temperature: " << s.max_temperature << "\n"
-          << "max_cell_temperature: " << s.max_cell_temperature << "\n";
+          << "max_cell_temperature: " << s.max_cell_temperature << "\n"
+          << "thermal_steps: " << n_thermal_steps << "\n";
       for (const HotRegions &r : s.regions)
         {
           const std::string t = dealii::Utilities::to_string(r.threshold) + "K";

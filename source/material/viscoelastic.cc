@@ -319,7 +319,7 @@ namespace pbx
     unsigned int
     Viscoelastic::n_history_values() const
     {
-      return branch_index + 3 * n_branches;
+      return branch_index + branch_stride * n_branches;
     }
 
 
@@ -329,6 +329,10 @@ namespace pbx
     {
       std::fill(history, history + n_history_values(), 0.);
       history[n_active_index] = n_branches;
+      history[coefficient_temperature_index] =
+        std::numeric_limits<double>::quiet_NaN();
+      history[coefficient_step_index] =
+        std::numeric_limits<double>::quiet_NaN();
     }
 
 
@@ -397,7 +401,7 @@ namespace pbx
       q += fold * h[rate_index + 2];
       for (unsigned int i = 0; i < k; ++i)
         {
-          const double *s = h + branch_index + 3 * i;
+          const double *s = h + branch_index + branch_stride * i;
           m += s[0];
           d += s[1];
           q += s[2];
@@ -425,7 +429,7 @@ namespace pbx
              norm_square(h[rate_index], h[rate_index + 1], h[rate_index + 2]);
       for (unsigned int i = 0; i < k; ++i)
         {
-          const double *s = h + branch_index + 3 * i;
+          const double *s = h + branch_index + branch_stride * i;
           psi += norm_square(s[0], s[1], s[2]) * inverse_four_moduli[i];
         }
       return psi;
@@ -437,6 +441,56 @@ namespace pbx
     Viscoelastic::accumulated_dissipation(const double *history)
     {
       return history[dissipation_index];
+    }
+
+
+
+    void
+    Viscoelastic::compute_step_coefficients(const double time_step,
+                                            const double temperature,
+                                            double      *h) const
+    {
+      const double reduced_step = time_step / shift_factor(temperature);
+      unsigned int n_active     = n_branches;
+      for (unsigned int i = 0; i < n_branches; ++i)
+        {
+          const double x = reduced_step * inverse_times[i];
+          if (parameters.fold && x > fold_threshold)
+            {
+              n_active = i;
+              break;
+            }
+          double *coefficients = h + branch_index + branch_stride * i + 3;
+          // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without cancellation
+          // for small x. Below x = 1e-4 (the slow branches) four Taylor terms
+          // are exact to round-off (remainder below x^4/24 < 5e-18) and cost
+          // no exp.
+          if (x < 1e-4)
+            {
+              coefficients[0] = 1. - x * (1. - x * (0.5 - x * (1. / 6.)));
+              coefficients[1] =
+                two_moduli[i] *
+                (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.))));
+              continue;
+            }
+          double one_minus_gamma;
+          if (x < 0.5)
+            {
+              const double em = std::expm1(-x);
+              coefficients[0] = 1. + em;
+              one_minus_gamma = -em;
+            }
+          else
+            {
+              coefficients[0] = std::exp(-x);
+              one_minus_gamma = 1. - coefficients[0];
+            }
+          coefficients[1] = two_moduli[i] * one_minus_gamma / x;
+        }
+      h[coefficient_temperature_index] = temperature;
+      h[coefficient_step_index]        = time_step;
+      h[inverse_reduced_step_index]    = 1. / reduced_step;
+      h[coefficient_n_active_index]    = n_active;
     }
 
 
@@ -456,14 +510,6 @@ namespace pbx
       const double        inv_two_K      = 0.5 / K;
       const double *const times          = parameters.relaxation_times.data();
 
-      // Step coefficients, recomputed only when the temperature changes from
-      // one cell to the next.
-      double gamma[max_n_branches];
-      double stiffness[max_n_branches]; // 2 G_i (1 - alpha_i)
-      double cached_temperature   = std::numeric_limits<double>::quiet_NaN();
-      double inverse_reduced_step = 0;
-      unsigned int n_active       = N;
-
       for (std::size_t c = 0; c < batch.n_cells; ++c)
         {
           const double  T  = batch.temperature[c];
@@ -471,47 +517,14 @@ namespace pbx
           const double *F0 = batch.F_old + 4 * c;
           double       *h  = batch.history + n_values * c;
 
-          if (!(T == cached_temperature))
-            {
-              const double reduced_step = time_step / shift_factor(T);
-              inverse_reduced_step      = 1. / reduced_step;
-              n_active                  = N;
-              for (unsigned int i = 0; i < N; ++i)
-                {
-                  const double x = reduced_step * inverse_times[i];
-                  if (parameters.fold && x > fold_threshold)
-                    {
-                      n_active = i;
-                      break;
-                    }
-                  // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without
-                  // cancellation for small x. Below x = 1e-4 (the slow
-                  // branches) four Taylor terms are exact to round-off
-                  // (remainder below x^4/24 < 5e-18) and cost no exp.
-                  double one_minus_gamma;
-                  if (x < 1e-4)
-                    {
-                      gamma[i] = 1. - x * (1. - x * (0.5 - x * (1. / 6.)));
-                      stiffness[i] =
-                        two_moduli[i] *
-                        (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.))));
-                      continue;
-                    }
-                  if (x < 0.5)
-                    {
-                      const double em = std::expm1(-x);
-                      gamma[i]        = 1. + em;
-                      one_minus_gamma = -em;
-                    }
-                  else
-                    {
-                      gamma[i]        = std::exp(-x);
-                      one_minus_gamma = 1. - gamma[i];
-                    }
-                  stiffness[i] = two_moduli[i] * one_minus_gamma / x;
-                }
-              cached_temperature = T;
-            }
+          // Step coefficients of the cell, recomputed only when its
+          // temperature or the step changed (a NaN key never matches).
+          if (!(T == h[coefficient_temperature_index] &&
+                time_step == h[coefficient_step_index]))
+            compute_step_coefficients(time_step, T, h);
+          const unsigned int n_active =
+            static_cast<unsigned int>(h[coefficient_n_active_index]);
+          const double inverse_reduced_step = h[inverse_reduced_step_index];
 
           // Kinematics: L dt = (F - F0) Fm^{-1}, Fm = (F + F0)/2.
           const double Fm0 = 0.5 * (F[0] + F0[0]), Fm1 = 0.5 * (F[1] + F0[1]),
@@ -591,7 +604,7 @@ namespace pbx
           // Branches integrated one by one.
           for (unsigned int i = 0; i < n_active; ++i)
             {
-              double *si = h + branch_index + 3 * i;
+              double *si = h + branch_index + branch_stride * i;
               double  sm, sd, sq;
               if (i < k_old)
                 {
@@ -611,7 +624,7 @@ namespace pbx
                   sd             = f * rd_old;
                   sq             = f * rq_old;
                 }
-              const double g = gamma[i], b = stiffness[i];
+              const double g = si[3], b = si[4];
               sm             = g * sm + b * em;
               const double r = C * sd + S * sq;
               sq             = g * (C * sq - S * sd) + b * eq;
@@ -627,7 +640,7 @@ namespace pbx
           // Branches stored one by one in the last step, folded now.
           for (unsigned int i = n_active; i < k_old; ++i)
             {
-              const double *si = h + branch_index + 3 * i;
+              const double *si = h + branch_index + branch_stride * i;
               m_old += si[0];
               d_old += si[1];
               q_old += si[2];

@@ -515,6 +515,9 @@ namespace pbx
       if (contact && contact->active())
         {
           contact->add_forces(u, f, with_energy);
+          max_penetration_local =
+            std::max(max_penetration_local,
+                     contact->statistics().max_penetration);
           for (unsigned int t = 0; t < 3; ++t)
             friction_local[t] += contact->step_friction().work[t];
           if (with_energy)
@@ -596,13 +599,11 @@ namespace pbx
         }
       external_work_local += work;
 
-      // Thermal step with the heat of this step (operator splitting); the
-      // cell temperatures feed the WLF shift of the next mechanical step.
-      if (heat)
-        {
-          heat->advance(dt);
-          heat->cell_temperatures(cell_temperature);
-        }
+      // Thermal step with the heat of the steps since the last one
+      // (operator splitting); the cell temperatures feed the WLF shift of the
+      // following mechanical steps.
+      if (heat && heat->advance(dt))
+        heat->cell_temperatures(cell_temperature);
       current_time = t_new;
       ++n_steps;
       step_seconds += std::chrono::duration<double>(

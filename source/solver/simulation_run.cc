@@ -152,6 +152,12 @@ namespace pbx
       return {{global[0], global[1], global[2]}};
     }
 
+    double
+    Simulation::max_contact_penetration() const
+    {
+      return dealii::Utilities::MPI::max(max_penetration_local, comm);
+    }
+
     // ---------------------------------------------------------------------
     // Set-up report: mesh, phases, time step and cohesive-zone criteria
     // ---------------------------------------------------------------------

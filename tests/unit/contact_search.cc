@@ -6,10 +6,13 @@
 // sliding started (incremental insertion into the search). The node a-
 // of face 0 at x = 0 finds the segment near x = L. In an unconfined scene
 // the traction-free sides enter at the first failure, and a free-side node
-// pressed by a failed face's segment is pushed out.
+// pressed by a failed face's segment is pushed out: the penetration it is
+// found with is not resisted (it would be energy from nothing), every
+// further one is.
 
 #include <pbx/contact/contact_surfaces.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "../tests.h"
@@ -133,10 +136,23 @@ main()
     check(contact.master_of(free_0) == contact.segment_of_face(0, 1) &&
             contact.master_of(free_1) == contact.segment_of_face(0, 1),
           "free-side nodes find the intruding segment");
+    check(f[8] == 0 && f[12] == 0, "penetration at first contact not resisted");
+    // press 1e-3 h further
+    std::fill(f.begin(), f.end(), 0.);
+    u[2] += 1e-3 * h;
+    u[6] += 1e-3 * h;
+    contact.add_forces(u.data(), f.data(), false);
     const double expected = 0.5 * 0.5 * h * k * 1e-3 * h;
     check(relative_error(f[12], expected) < 1e-9 &&
             relative_error(f[8], expected) < 1e-9,
-          "free-side nodes pushed out by k_n g w/2");
+          "free-side nodes pushed out by k_n (g - g_first) w/2");
+    // back to where contact began: no force, then out of contact
+    std::fill(f.begin(), f.end(), 0.);
+    u[2] -= 1e-3 * h;
+    u[6] -= 1e-3 * h;
+    contact.add_forces(u.data(), f.data(), false);
+    check(std::abs(f[8]) < 1e-9 * expected && std::abs(f[12]) < 1e-9 * expected,
+          "no force at the first-contact position");
   }
   return pbx_tests::exit_code();
 }

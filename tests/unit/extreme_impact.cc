@@ -1,9 +1,10 @@
 // Stiff and extreme: a 500 m/s impact on a two-phase specimen with eta0 =
 // 1e-4 (cohesive stiffness 10x the default) runs on the automatic step
 // without NaN and with an energy residual below 1 % of the external work
-// (mechanics alone, heat off). With heat conduction and the WLF coupling it
-// stays finite, the heat in the field equals the viscous work, and the
-// residual stays below 2 % (broken faces carry no contact by default yet).
+// (mechanics alone, heat off), without contact and with contact at mu = 0
+// and mu = 1, confined and unconfined. With heat conduction and the WLF
+// coupling it stays finite, the heat in the field equals the viscous work,
+// and the residual stays below 2 %.
 
 #include "../simulation_helper.h"
 #include "../tests.h"
@@ -14,13 +15,27 @@ using pbx_tests::rounded;
 int
 main(int argc, char **argv)
 {
-  dealii::Utilities::MPI::MPI_InitFinalize  mpi(argc, argv, 1);
-  const std::pair<std::string, std::string> cases[] = {{"confined", "off"},
-                                                       {"unconfined", "off"},
-                                                       {"confined",
-                                                        "conduction"}};
-  for (const auto &[sides, heat_mode] : cases)
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  struct Case
+  {
+    std::string sides, heat_mode, mu; // mu empty: contact off
+  };
+  const Case cases[] = {{"confined", "off", ""},
+                        {"unconfined", "off", ""},
+                        {"confined", "conduction", ""},
+                        {"confined", "off", "0"},
+                        {"unconfined", "off", "0"},
+                        {"confined", "off", "1"},
+                        {"unconfined", "off", "1"}};
+  for (const auto &[sides, heat_mode, mu] : cases)
     {
+      std::string contact = "subsection Contact\n set Enabled = " +
+                            std::string(mu.empty() ? "false" : "true") + "\n";
+      for (const std::string type : {"Grain", "Matrix", "Interface"})
+        if (!mu.empty())
+          contact += " subsection " + type +
+                     "\n  set Friction coefficient = " + mu + "\n end\n";
+      contact += "end\n";
       pbx_tests::SimulationFromText s(
         "subsection Geometry\n set Side length = 0.6e-3\n"
         " set Element size = 30e-6\nend\n"
@@ -31,13 +46,16 @@ main(int argc, char **argv)
         sides +
         "\n set Impact velocity = 500\n set Ramp time = 2e-8\nend\n"
         "subsection Heat\n set Mode = " +
-        heat_mode + "\nend\nsubsection Output\n set Test mode = true\nend\n");
+        heat_mode + "\nend\n" + contact +
+        "subsection Output\n set Test mode = true\nend\n");
       s->advance_to(1.2e-7);
       const auto        e      = s->energies();
       const auto        state  = s->nominal_state();
       const auto        failed = s->failed_faces();
       const double      W      = e.external_work;
-      const std::string name   = sides + ", heat " + heat_mode;
+      const std::string name =
+        sides + ", heat " + heat_mode +
+        (mu.empty() ? std::string() : ", contact mu = " + mu);
       std::cout << name << ": strain " << rounded(100 * state.strain, 4)
                 << " %, failed faces " << failed[0] + failed[1] + failed[2]
                 << ", residual/W = " << rounded(e.residual() / W, 2) << "\n";

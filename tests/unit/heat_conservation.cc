@@ -42,10 +42,11 @@ namespace
     pbx_tests::HeatMesh   mesh(L, 16, true, in_grain);
     const auto           &flat = mesh.flat;
     pbx::Heat::Parameters prm;
-    prm.mode                = mode;
-    prm.conduction_interval = 2e-3; // s: every second call below
-    prm.histogram_bin_width = 20;
-    prm.hot_spot_thresholds = {320, 360};
+    prm.mode                  = mode;
+    prm.thermal_step_interval = 2e-3; // s: every second call below
+    prm.maximum_lag           = 0;    // the interval alone
+    prm.histogram_bin_width   = 20;
+    prm.hot_spot_thresholds   = {320, 360};
     pbx::Heat::TemperatureField field(prm);
     const auto rho = pbx_tests::densities(), c = pbx_tests::specific_heats();
     field.setup(mesh.tria, flat, rho, c, 300);
@@ -63,7 +64,9 @@ namespace
         const unsigned int p = k >= flat.phase_begin[1];
         field.add_cell_heat(k, s * rho[p] * c[p] * flat.cell_area[k]);
       }
-    field.advance(1e-3);
+    check(!field.advance(1e-3) && field.temperature_rise().linfty_norm() == 0,
+          "  no thermal step before the interval has passed");
+    field.thermal_step();
     double deviation = 0;
     for (unsigned int i = 0; i < field.heat_capacity().locally_owned_size();
          ++i)
@@ -74,7 +77,9 @@ namespace
     check(deviation < 1e-12 * s,
           "  heat proportional to capacity: uniform rise s at every vertex");
 
-    // Cell and face sources over 10 calls of advance.
+    // Cell and face sources over 10 calls of advance: a thermal step at
+    // every second one.
+    unsigned int n_thermal_steps = 0;
     for (unsigned int step = 0; step < 10; ++step)
       {
         for (unsigned int k = 0; k < flat.n_cells; ++k)
@@ -92,8 +97,9 @@ namespace
               source(0.5 * (X[0] + X[2]), 0.5 * (X[1] + X[3]), step + 3);
             field.add_face_heat(k, 0.3 * q, 0.7 * q);
           }
-        field.advance(1e-3);
+        n_thermal_steps += field.advance(1e-3);
       }
+    check(n_thermal_steps == 5, "  five thermal steps in ten calls");
     const double added = field.added_heat(), stored = field.total_heat();
     if (root)
       std::cout << "  heat added " << rounded(added, 8) << " J/m, stored "
@@ -137,6 +143,51 @@ namespace
                 std::abs(sum[1] - 1) < 1e-12,
               "  histogram fractions of each phase sum to 1");
       }
+
+    // Heat added after the last thermal step counts in total_heat() until
+    // the next thermal step applies it.
+    const double before = field.temperature_rise().l1_norm();
+    field.add_cell_heat(0, 1e-3);
+    check(pbx_tests::relative_error(field.total_heat(), field.added_heat()) <
+              1e-10 &&
+            field.temperature_rise().l1_norm() == before,
+          "  pending heat counted, not yet applied");
+    field.thermal_step();
+    check(pbx_tests::relative_error(field.total_heat(), field.added_heat()) <
+              1e-10 &&
+            field.temperature_rise().l1_norm() > before,
+          "  pending heat applied by the thermal step");
+  }
+
+  // The lag bound: with 1 K, a waiting rise of 0.5 K does not take the
+  // thermal step before the interval, a further 0.6 K does.
+  void
+  run_lag(const bool root)
+  {
+    pbx_tests::HeatMesh   mesh(L, 16, true, in_grain);
+    const auto           &flat = mesh.flat;
+    pbx::Heat::Parameters prm;
+    prm.mode                  = pbx::Heat::Mode::adiabatic;
+    prm.thermal_step_interval = 1;
+    prm.maximum_lag           = 1;
+    pbx::Heat::TemperatureField field(prm);
+    const auto rho = pbx_tests::densities(), c = pbx_tests::specific_heats();
+    field.setup(mesh.tria, flat, rho, c, 300);
+    if (root)
+      std::cout << "maximum lag 1 K:\n";
+    const auto heat_all = [&](const double rise) {
+      for (unsigned int k = 0; k < flat.n_cells; ++k)
+        {
+          const unsigned int p = k >= flat.phase_begin[1];
+          field.add_cell_heat(k, rise * rho[p] * c[p] * flat.cell_area[k]);
+        }
+    };
+    heat_all(0.5);
+    check(!field.advance(1e-3), "  0.5 K waiting: no thermal step");
+    heat_all(0.6);
+    check(field.advance(1e-3), "  1.1 K waiting: thermal step");
+    check(std::abs(field.temperature_rise().linfty_norm() - 1.1) < 1e-12,
+          "  the whole waiting heat applied");
   }
 } // namespace
 
@@ -150,5 +201,6 @@ main(int argc, char **argv)
     std::cout.setstate(std::ios::failbit); // rank 0 prints
   run(pbx::Heat::Mode::adiabatic, root);
   run(pbx::Heat::Mode::conduction, root);
+  run_lag(root);
   return pbx_tests::exit_code();
 }

@@ -83,9 +83,9 @@ namespace
   parameters(const pbx::Heat::Mode mode)
   {
     pbx::Heat::Parameters prm;
-    prm.mode                = mode;
-    prm.conduction_interval = 0;
-    prm.hot_spot_thresholds = {399};
+    prm.mode                  = mode;
+    prm.thermal_step_interval = 0;
+    prm.hot_spot_thresholds   = {399};
     return prm;
   }
 

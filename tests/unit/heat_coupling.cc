@@ -5,6 +5,9 @@
 //   over rho c V.
 // - The heating lowers A_T (WLF), so the stress at 5 % is lower than with
 //   heat off.
+// - Thermal steps after every mechanical step instead of the default
+//   interval and lag change the stress and the heat by less than 1e-4
+//   relative (the splitting lag is small).
 
 #include "../simulation_helper.h"
 #include "../tests.h"
@@ -15,7 +18,7 @@ using pbx_tests::rounded;
 namespace
 {
   std::string
-  scene(const std::string &mode)
+  scene(const std::string &mode, const std::string &interval = "1e-8")
   {
     return "subsection Geometry\n set Side length = 0.3e-3\n"
            " set Element size = 30e-6\nend\n"
@@ -29,7 +32,8 @@ namespace
            "  set Critical normal separation = 2.604e-4\n"
            "  set Critical tangential separation = 2.604e-4\n end\nend\n"
            "subsection Heat\n set Mode = " +
-           mode + "\nend\nsubsection Output\n set Test mode = true\nend\n";
+           mode + "\n set Thermal step interval = " + interval +
+           "\nend\nsubsection Output\n set Test mode = true\nend\n";
   }
 } // namespace
 
@@ -39,6 +43,7 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const double                             t_end = 0.05 / 2200;
   double                                   stress[2];
+  double                                   thermal_adiabatic = 0;
   for (const std::string mode : {"off", "adiabatic"})
     {
       pbx_tests::SimulationFromText s(scene(mode));
@@ -46,6 +51,8 @@ main(int argc, char **argv)
       const auto e                = s->energies();
       const auto state            = s->nominal_state();
       stress[mode == "adiabatic"] = state.stress;
+      if (mode == "adiabatic")
+        thermal_adiabatic = e.thermal;
       std::cout << mode << ": stress at " << rounded(100 * state.strain, 4)
                 << " % = " << rounded(state.stress * 1e-6, 4)
                 << " MPa, viscous " << rounded(e.viscous * 1e3, 5)
@@ -67,5 +74,19 @@ main(int argc, char **argv)
             << rounded(100 * (1 - stress[1] / stress[0]), 3) << " %\n";
   check(stress[1] < 0.99 * stress[0],
         "WLF softening: stress with heating at least 1 % lower");
+
+  pbx_tests::SimulationFromText every_step(scene("adiabatic", "0"));
+  every_step->advance_to(t_end);
+  const double stress_every_step = every_step->nominal_state().stress;
+  const double heat_every_step   = every_step->energies().thermal;
+  const double heat_default      = thermal_adiabatic;
+  std::cout << "thermal step after every mechanical step: stress changes by "
+            << rounded(std::abs(stress_every_step / stress[1] - 1), 1)
+            << ", heat by "
+            << rounded(std::abs(heat_every_step / heat_default - 1), 1)
+            << " (relative)\n";
+  check(std::abs(stress_every_step / stress[1] - 1) < 1e-4 &&
+          std::abs(heat_every_step / heat_default - 1) < 1e-4,
+        "splitting lag: stress and heat within 1e-4 of every-step coupling");
   return pbx_tests::exit_code();
 }

@@ -46,11 +46,11 @@ main(int argc, char **argv)
   const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
   pbx::Heat::Parameters prm;
-  prm.mode                = pbx::Heat::Mode::conduction;
-  prm.conduction_interval = 0;
-  const double alpha      = prm.conductivity[0] / (pbx_tests::densities()[0] *
+  prm.mode                  = pbx::Heat::Mode::conduction;
+  prm.thermal_step_interval = 0;
+  const double alpha        = prm.conductivity[0] / (pbx_tests::densities()[0] *
                                               pbx_tests::specific_heats()[0]);
-  const double t_end      = s0 * s0 / (2 * alpha);
+  const double t_end        = s0 * s0 / (2 * alpha);
   if (root)
     std::cout << "alpha = " << rounded(alpha, 4)
               << " m^2/s, t_end = " << rounded(t_end, 4) << " s\n"

@@ -52,7 +52,7 @@ main()
             << (defaults.mode == pbx::Heat::Mode::conduction) << ", k binder "
             << defaults.conductivity[0] << ", k grain "
             << defaults.conductivity[1] << " W/(m K), interval "
-            << defaults.conduction_interval << " s, thresholds "
+            << defaults.thermal_step_interval << " s, thresholds "
             << defaults.hot_spot_thresholds.size() << "\n";
   check(defaults.mode == pbx::Heat::Mode::conduction &&
           defaults.conductivity[0] == 0.14 && defaults.conductivity[1] == 0.40,

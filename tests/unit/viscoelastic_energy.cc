@@ -190,7 +190,8 @@ namespace
         const double *h = point.history.data() + Viscoelastic::branch_index;
         for (unsigned int i = 0; i < p.moduli.size(); ++i)
           {
-            const double m = h[3 * i], d = h[3 * i + 1], q = h[3 * i + 2];
+            const double *s = h + Viscoelastic::branch_stride * i;
+            const double  m = s[0], d = s[1], q = s[2];
             rate_booked += dt * (6 * m * m + 2 * d * d + 2 * q * q) /
                            (2 * p.moduli[i] * p.relaxation_times[i] * A);
           }

@@ -93,8 +93,8 @@ main()
   pbx_tests::check(std::abs(law->dilatational_modulus() -
                             (3.65e9 + 4. / 3. * law->shear_modulus())) < 1,
                    "dilatational modulus K + 4/3 G0");
-  pbx_tests::check(law->n_history_values() == 9 + 3 * 22,
-                   "9 + 3 x 22 history values");
+  pbx_tests::check(law->n_history_values() == 13 + 5 * 22,
+                   "13 + 5 x 22 history values");
   pbx_tests::check(p.relaxation_times.front() == 1.5e7 &&
                      p.relaxation_times.back() == 1.5e-14 &&
                      p.moduli.front() == 4.1687e3 &&

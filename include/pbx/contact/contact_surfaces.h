@@ -76,7 +76,17 @@ namespace pbx
      * e = x_2 - x_1, and not sharing a DG node with s; it receives
      * @f[ f_s = \tfrac12 w\,(T_n n + T_t t),\quad n = -n_m^{out},\quad
      *     t = e/|e|, @f]
-     * and the segment's nodes -(1 - xi) f_s and -xi f_s. The tangential
+     * and the segment's nodes -(1 - xi) f_s and -xi f_s. The segment m is
+     * the closest facing one (distance to its closest point), so that a
+     * node near a corner or junction of the master surface is not judged
+     * against a segment whose line it has crossed far from the material.
+     * T_n acts on g - g_0: the penetration g_0 a slave is found with on
+     * first contact (after a node pair's hand-over: the pair's own
+     * penetration), or the jump of g when it passes a kink onto the next
+     * segment, is not resisted, since pushing it out would release penalty
+     * energy made from nothing; g_0 relaxes towards 0 as the slave comes
+     * out (g_0 = min(0, max(g_0, g))). Without this a 500 m/s impact with
+     * mu = 0 gained 9-12 % of the external work. The tangential
      * increment is the slip of s relative to the material point it touched
      * in the last step (evaluated on that segment in the current
      * configuration), so contact carries over from one segment to the next.
@@ -176,6 +186,12 @@ namespace pbx
         unsigned int faces = 0, segments = 0, slaves = 0, candidates = 0,
                      closed_pairs = 0, active_slaves = 0, closed_slaves = 0,
                      rebuilds = 0;
+        /**
+         * Largest penetration of the last call (m): -Delta_n of the closed
+         * node pairs, the geometric gap of the closed slave nodes (the part
+         * not resisted included).
+         */
+        double max_penetration = 0;
       };
 
       Statistics
@@ -234,6 +250,10 @@ namespace pbx
         double       xi     = 0;
         double       shift  = 0;
         double       tau    = 0;
+        /** Penetration not resisted (m, <= 0): see slave_forces(). */
+        double offset = 0;
+        /** Resisted penetration g - offset of the last call (m). */
+        double penetration = 0;
       };
 
       struct SearchTrees;
@@ -328,6 +348,7 @@ namespace pbx
       bool                  heat_wanted = false;
       std::vector<NodeHeat> node_heat;
       unsigned int n_closed_pairs = 0, n_active_slaves = 0, n_closed_slaves = 0;
+      double       max_penetration = 0;
     };
   } // namespace Contact
 } // namespace pbx

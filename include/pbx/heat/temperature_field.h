@@ -46,8 +46,13 @@ namespace pbx
       Mode mode = Mode::conduction;
       /** k per phase, binder (0) and grain (1) (W/(m K)). */
       std::array<double, 2> conductivity = {{0.14, 0.40}};
-      /** Time between two conduction steps (s); 0: every call of advance. */
-      double conduction_interval = 1e-8;
+      /** Time between two thermal steps (s); 0: every call of advance. */
+      double thermal_step_interval = 1e-8;
+      /**
+       * Largest rise (K) the heat waiting for the thermal step may make at a
+       * vertex before the step is taken early; 0: no such limit.
+       */
+      double maximum_lag = 0.25;
       /** Fraction of the positivity limit min_i C_i / K_ii. */
       double safety_factor = 0.9;
       /** Width of the bins of temperature_histogram.csv (K). */
@@ -94,10 +99,13 @@ namespace pbx
      * The solver adds heat (J/m) during a mechanical step with
      * add_cell_heat() (a third to each vertex of the triangle) and
      * add_face_heat() (half to each vertex of the face; both sides share
-     * them), then calls advance(dt):
+     * them), then calls advance(dt). Heat and time accumulate until the
+     * time reaches Parameters::thermal_step_interval or the waiting heat
+     * would raise some vertex by more than Parameters::maximum_lag (the
+     * largest lag of the temperature behind the heat); then the thermal
+     * step applies them:
      * 1. sources: @f$ T_i \mathrel{+}= Q_i / C_i @f$;
-     * 2. conduction (Mode::conduction), once the accumulated time reaches
-     *    Parameters::conduction_interval: forward Euler over the accumulated
+     * 2. conduction (Mode::conduction): forward Euler over the accumulated
      *    time, in n equal sub-steps @f$ \tau \le s \min_i C_i / K_{ii} @f$
      *    (s = Parameters::safety_factor), written in the pairwise form
      *    @f$ C_i \Delta T_i = \tau \sum_e \sum_{j \ne i} (-K^e_{ij})
@@ -181,22 +189,30 @@ namespace pbx
       }
 
       /**
-       * Apply the heat added since the last call (collective), then
-       * conduct if due (Mode::conduction), for a mechanical step of length
-       * @p dt (s). Afterwards the ghost values are current.
+       * Account for a mechanical step of length @p dt (s); once the time
+       * since the last thermal step reaches the interval, take the thermal
+       * step (collective: every process calls advance() with the same
+       * steps). Returns whether the temperatures changed, i.e. whether a
+       * thermal step was taken; afterwards the ghost values are current.
        */
-      void
+      bool
       advance(const double dt);
 
-      /** Conduct over the accumulated time now, if any (collective). */
+      /**
+       * Take the thermal step now over the time and heat accumulated since
+       * the last one, if any (collective).
+       */
       void
-      flush_conduction();
+      thermal_step();
 
       /** Mean of the three vertex temperatures per flat cell (K). */
       void
       cell_temperatures(std::vector<double> &temperature) const;
 
-      /** Heat in the field, sum_i C_i (T_i - T_initial) (J/m). Collective. */
+      /**
+       * Heat in the field, sum_i C_i (T_i - T_initial), plus the heat added
+       * since the last thermal step (J/m). Collective.
+       */
       double
       total_heat() const;
 
@@ -317,6 +333,13 @@ namespace pbx
         return n_substeps;
       }
 
+      /** Thermal steps taken since setup(). */
+      unsigned long
+      n_steps() const
+      {
+        return n_thermal_steps;
+      }
+
       /** Number of vertices with their own value (global). */
       dealii::types::global_dof_index
       n_vertices() const
@@ -344,10 +367,11 @@ namespace pbx
 
       Vector                    theta, heat_increment, flux, capacity;
       mutable Vector            output_temperature;
-      std::vector<double>       inverse_capacity; // owned
-      std::vector<unsigned int> cell_dofs_T;      // 3 per flat cell
-      std::vector<double>       conduction;       // 3 per flat cell
-      std::vector<unsigned int> face_dofs_T;      // 2 per flat face
+      std::vector<double>       inverse_capacity;       // owned
+      std::vector<double>       inverse_capacity_local; // owned and ghosts
+      std::vector<unsigned int> cell_dofs_T;            // 3 per flat cell
+      std::vector<double>       conduction;             // 3 per flat cell
+      std::vector<unsigned int> face_dofs_T;            // 2 per flat face
       /** Vertex (local index) of each mechanical x dof (local index). */
       std::vector<unsigned int> node_to_vertex;
       /** (copy, original) local index pairs of identified periodic vertices. */
@@ -356,10 +380,13 @@ namespace pbx
       std::vector<dealii::types::global_dof_index>       global_indices;
       dealii::types::global_dof_index                    n_independent = 0;
 
-      double        tau_max          = 0;
-      double        pending_time     = 0;
-      double        added_heat_local = 0;
-      unsigned long n_substeps       = 0;
+      double tau_max          = 0;
+      double pending_time     = 0;
+      double added_heat_local = 0;
+      /** added_heat_local at the last thermal step. */
+      double        applied_heat_local = 0;
+      unsigned long n_substeps         = 0;
+      unsigned long n_thermal_steps    = 0;
     };
   } // namespace Heat
 } // namespace pbx

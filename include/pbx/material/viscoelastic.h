@@ -74,8 +74,18 @@ namespace pbx
      * branch with @f$ \tau_i A_T @f$ = 10^7 s still relaxes by 10^-12 in a
      * 10 us run, far above round-off.
      *
+     * <h3>Step coefficients of a cell</h3>
+     * gamma_i and 2 G_i (1 - alpha_i) depend on the cell only through its
+     * temperature (and the step). The temperature field changes the cell
+     * temperatures once per thermal step, i.e. every few tens of mechanical
+     * steps, so each cell keeps its coefficients in its history together
+     * with the temperature and step they belong to and recomputes them (one
+     * exponential per unfolded branch that is neither folded nor slow) only
+     * when either changed. The results are bit for bit those of a recompute
+     * in every step.
+     *
      * <h3>History of a cell</h3>
-     * n_history_values() = 9 + 3 N doubles (N Prony branches), no pointers,
+     * n_history_values() = 13 + 5 N doubles (N Prony branches), no pointers,
      * so the array can be written to and read from a checkpoint as is.
      * A deviatoric stress s (traceless, 3x3 plane strain) is stored as
      * (m, d, q) with s_xx = m + d, s_yy = m - d, s_zz = -2m, s_xy = q.
@@ -86,7 +96,11 @@ namespace pbx
      *   (1/s), from which the folded branches' stresses follow;
      * - [8] number of branches integrated one by one in the last step
      *   (the others are folded);
-     * - [9 + 3i .. 11 + 3i] s_i of branch i (Pa), branches in order of
+     * - [9] temperature (K) and [10] time step (s) the step coefficients
+     *   belong to (NaN before the first step), [11] their inverse reduced
+     *   step A_T/dt (1/s) and [12] their number of unfolded branches;
+     * - [13 + 5i .. 15 + 5i] s_i of branch i (Pa), [16 + 5i] gamma_i,
+     *   [17 + 5i] 2 G_i (1 - alpha_i) (Pa), branches in order of
      *   decreasing relaxation time.
      */
     class Viscoelastic : public BulkLaw
@@ -96,12 +110,18 @@ namespace pbx
       static constexpr unsigned int max_n_branches = 64;
 
       /** Offsets into the history of a cell. */
-      static constexpr unsigned int hydrostatic_index = 0;
-      static constexpr unsigned int dissipation_index = 1;
-      static constexpr unsigned int long_term_index   = 2;
-      static constexpr unsigned int rate_index        = 5;
-      static constexpr unsigned int n_active_index    = 8;
-      static constexpr unsigned int branch_index      = 9;
+      static constexpr unsigned int hydrostatic_index             = 0;
+      static constexpr unsigned int dissipation_index             = 1;
+      static constexpr unsigned int long_term_index               = 2;
+      static constexpr unsigned int rate_index                    = 5;
+      static constexpr unsigned int n_active_index                = 8;
+      static constexpr unsigned int coefficient_temperature_index = 9;
+      static constexpr unsigned int coefficient_step_index        = 10;
+      static constexpr unsigned int inverse_reduced_step_index    = 11;
+      static constexpr unsigned int coefficient_n_active_index    = 12;
+      static constexpr unsigned int branch_index                  = 13;
+      /** History values per Prony branch: s_i (3), gamma_i, stiffness. */
+      static constexpr unsigned int branch_stride = 5;
 
       /** A branch is folded when the reduced step exceeds this many tau_i. */
       static constexpr double fold_threshold = 40.;
@@ -201,6 +221,16 @@ namespace pbx
       accumulated_dissipation(const double *history);
 
     private:
+      /**
+       * Step coefficients of one cell at @p temperature for @p time_step
+       * into its history @p h (slots 9-12 and gamma_i, stiffness of every
+       * unfolded branch).
+       */
+      void
+      compute_step_coefficients(const double time_step,
+                                const double temperature,
+                                double      *h) const;
+
       Parameters   parameters;
       unsigned int n_branches;
       /** G_0 = G_inf + sum G_i (Pa). */

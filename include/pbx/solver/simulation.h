@@ -174,6 +174,13 @@ namespace pbx
       std::array<unsigned int, 3>
       failed_faces() const;
 
+      /**
+       * Largest penetration resisted by contact so far, over node pairs and
+       * node-to-segment contacts (m; 0 without contact). Collective.
+       */
+      double
+      max_contact_penetration() const;
+
       double
       time_step() const
       {
@@ -275,6 +282,7 @@ namespace pbx
       std::unique_ptr<Heat::TemperatureField>   heat; // null with Mode = off
       std::unique_ptr<Contact::ContactLaws>     contact_laws;
       std::unique_ptr<Contact::ContactSurfaces> contact; // null if disabled
+      double                                    max_penetration_local = 0;
       StableTimeStep                            stable_step;
       double                                    dt           = 0;
       double                                    current_time = 0;
