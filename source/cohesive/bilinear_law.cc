@@ -2,6 +2,9 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <cmath>
+#include <cstdint>
+
 namespace pbx
 {
   namespace Cohesive
@@ -66,6 +69,20 @@ namespace pbx
         "(dimensionless): the effective separation at peak traction. The "
         "initial stiffness is K0 = T_max/(eta0 Delta_nc); a smaller eta0 "
         "makes stiffer surfaces and a smaller stable time step.");
+      prm.declare_entry(
+        "Initially failed fraction",
+        "0",
+        dealii::Patterns::Double(0, 1),
+        "Fraction of all cohesive faces that are failed at t = 0, picked at "
+        "random (Failure seed): a pre-cracked specimen, and the way "
+        "contrib/benchmark measures contact on many broken faces. Their "
+        "fracture energy is not booked (it was spent before the run); with "
+        "Contact/Enabled they are in contact from the start (dimensionless).");
+      prm.declare_entry("Failure seed",
+                        "1",
+                        dealii::Patterns::Integer(0),
+                        "Seed of the choice of the initially failed faces "
+                        "(integer).");
       for (unsigned int t = 0; t < n_interface_types; ++t)
         {
           prm.enter_subsection(subsection_names[t]);
@@ -112,6 +129,32 @@ namespace pbx
         return std::array<BilinearLaw, 3>{
           {BilinearLaw(p[0]), BilinearLaw(p[1]), BilinearLaw(p[2])}};
       }())
-    {}
+    {
+      prm.enter_subsection("Cohesive law");
+      initially_failed_fraction = prm.get_double("Initially failed fraction");
+      failure_seed = static_cast<unsigned int>(prm.get_integer("Failure seed"));
+      prm.leave_subsection();
+    }
+
+    bool
+    CohesiveLaws::initially_failed(const double x, const double y) const
+    {
+      if (!(initially_failed_fraction > 0))
+        return false;
+      // splitmix64 of the mid-point in nanometres and the seed
+      const auto mix = [](std::uint64_t z) {
+        z += 0x9e3779b97f4a7c15ULL;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+      };
+      const auto nm = [](const double v) {
+        return static_cast<std::uint64_t>(std::llround(v * 1e9) + (1LL << 40));
+      };
+      const std::uint64_t z =
+        mix(mix(mix(failure_seed) ^ nm(x)) ^ (nm(y) << 1));
+      return static_cast<double>(z >> 11) * 0x1.0p-53 <
+             initially_failed_fraction;
+    }
   } // namespace Cohesive
 } // namespace pbx

@@ -59,14 +59,13 @@ namespace pbx
       prm.enter_subsection("Contact");
       prm.declare_entry(
         "Enabled",
-        "false",
+        "true",
         dealii::Patterns::Bool(),
         "Whether failed cohesive faces and free surfaces resist "
-        "interpenetration and rub with Coulomb friction. Nothing is "
-        "allocated or computed for contact before the first face fails. "
-        "Off by default for now: with Friction coefficient = 0 a 500 m/s "
-        "impact becomes unstable once faces fail (energy residual grows "
-        "without bound), see doc/contact.md.");
+        "interpenetration and rub with Coulomb friction (paper section 6). "
+        "Nothing is allocated or computed for contact before the first "
+        "face fails. Off: a failed face transmits nothing, not even "
+        "compression (true/false).");
       prm.declare_entry(
         "Search margin",
         "0.25",

@@ -352,6 +352,23 @@ namespace pbx
               &history[history_begin[p] + nh * (c - mesh.phase_begin[p])]);
         }
       lambda_max.assign(2 * mesh.n_faces, 0);
+      // A pre-cracked specimen: faces failed at t = 0, in contact if contact
+      // is on; their fracture energy is not part of the run's ledger.
+      initial_fracture_local = {{0, 0, 0}};
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        {
+          const double *X = &mesh.face_vertices[4 * k];
+          if (!cohesive->initially_failed(0.5 * (X[0] + X[2]),
+                                          0.5 * (X[1] + X[3])))
+            continue;
+          lambda_max[2 * k] = lambda_max[2 * k + 1] = 1.;
+          initial_fracture_local[mesh.face_type[k]] +=
+            2 * mesh.face_weight[k] *
+            cohesive->law(mesh.face_type[k]).dissipated_energy(1.);
+          if (contact)
+            for (unsigned int pair = 0; pair < 2; ++pair)
+              contact->register_failed_pair(k, pair);
+        }
       top_reaction.assign(mesh.top_dofs.size(), 0);
       top_increment.assign(mesh.top_dofs.size(), 0);
       cumulative_dissipation.assign(mesh.n_cells, 0);

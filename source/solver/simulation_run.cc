@@ -111,6 +111,8 @@ namespace pbx
             (law.dissipated_energy(lambda_max[2 * k]) +
              law.dissipated_energy(lambda_max[2 * k + 1]));
         }
+      for (unsigned int t = 0; t < 3; ++t)
+        local[4 + t] -= initial_fracture_local[t];
       local[7] = viscous_local;
       for (unsigned int t = 0; t < 3; ++t)
         local[8 + t] = friction_local[t];
@@ -459,8 +461,18 @@ namespace pbx
     Simulation::write_summary(const double wall_time,
                               const bool   interrupted) const
     {
-      const auto         failed = failed_faces();
-      const Energies     e      = energies();
+      const auto failed = failed_faces();
+      // faces handed to contact, node pairs and slave nodes in contact now
+      std::vector<unsigned int> contact_counts(3, 0);
+      if (contact)
+        {
+          const auto c      = contact->statistics();
+          contact_counts[0] = c.faces;
+          contact_counts[1] = c.closed_pairs;
+          contact_counts[2] = c.closed_slaves;
+        }
+      contact_counts       = sum_over_processes(contact_counts, comm);
+      const Energies     e = energies();
       std::ostringstream heat_summary;
       if (heat)
         heat->write_summary(heat_summary);
@@ -511,6 +523,9 @@ namespace pbx
         << heat_summary.str() << "failed_faces_grain: " << failed[0] << "\n"
         << "failed_faces_matrix: " << failed[1] << "\n"
         << "failed_faces_interface: " << failed[2] << "\n"
+        << "contact_faces: " << contact_counts[0] << "\n"
+        << "contact_closed_pairs: " << contact_counts[1] << "\n"
+        << "contact_closed_nodes: " << contact_counts[2] << "\n"
         << "energy_residual_relative: " << residual_relative << "\n"
         << "steps: " << n_steps << "\n"
         << "time_step: " << dt << "\n"

@@ -6,7 +6,12 @@
 // same holds when the block arrives offset by more than half a face, so
 // that node-to-segment contact carries the impact. With mu = 0.5 the kinetic
 // energy lost equals the booked frictional work, and the block leaves with the
-// tangential velocity reduced by the Coulomb impulse mu |p_n|.
+// tangential velocity reduced by the Coulomb impulse mu |p_n|. With mu = 10
+// it sticks: the tangential traction stays below mu |t_n| (their ratio is
+// |v_x / v_y| = 2.5 throughout, both penalties being equal), it slips only
+// in the first and last step of the contact (frictional work below 1 % of
+// the kinetic energy), and the tangential penalty gives the tangential
+// velocity back reversed, like the normal one.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -135,6 +140,22 @@ main()
             where + ", mu = 0.5: tangential velocity 50 - 20 m/s");
       check(std::abs(lost - r.friction) < 1e-3 * r.kinetic_before,
             where + ", mu = 0.5: energy lost = frictional work");
+
+      const Bounce st = bounce(strip, n, 10., offset);
+      std::cout << where << ", mu = 10: kinetic after / before = "
+                << rounded(st.kinetic_after / st.kinetic_before, 4)
+                << ", vx after = " << rounded(st.vx_after, 3)
+                << " m/s, friction / kinetic before = "
+                << rounded(st.friction / st.kinetic_before, 1) << "\n";
+      // slip only in the first and last step of the contact, where the
+      // penetration is a fraction of a step's approach while the tangential
+      // increment is a whole step's
+      check(st.friction < 1e-2 * st.kinetic_before,
+            where + ", mu = 10: sticks, frictional work below 1 %");
+      check(relative_error(st.kinetic_after, st.kinetic_before) < 1e-3,
+            where + ", mu = 10: kinetic energy conserved within 0.1 %");
+      check(relative_error(st.vx_after, -50.) < 0.01,
+            where + ", mu = 10: tangential velocity given back reversed");
     }
   return pbx_tests::exit_code();
 }

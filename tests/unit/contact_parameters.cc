@@ -34,7 +34,7 @@ main()
                 c.friction_coefficient == 0.5,
               Cohesive::type_name(t) + ": defaults mu = 0.5, penalties K0");
       }
-    check(!laws.enabled, "disabled by default (see doc/contact.md)");
+    check(laws.enabled, "enabled by default");
     check(laws.covered_by_cohesive_step(cohesive),
           "default penalties covered by the cohesive stable step");
   }

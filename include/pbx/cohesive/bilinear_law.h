@@ -190,8 +190,21 @@ namespace pbx
         return laws[type];
       }
 
+      /**
+       * Whether the face with reference mid-point (@p x, @p y) (m) is failed
+       * at t = 0 ("Initially failed fraction", "Failure seed"): a hash of
+       * the mid-point and the seed against the fraction, so every process
+       * and every partition picks the same faces.
+       */
+      bool
+      initially_failed(const double x, const double y) const;
+
+      /** Fraction of the faces failed at t = 0 (0 to 1). */
+      double initially_failed_fraction = 0;
+
     private:
       std::array<BilinearLaw, n_interface_types> laws;
+      unsigned int                               failure_seed = 1;
     };
   } // namespace Cohesive
 } // namespace pbx

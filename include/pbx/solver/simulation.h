@@ -283,10 +283,12 @@ namespace pbx
       std::unique_ptr<Contact::ContactLaws>     contact_laws;
       std::unique_ptr<Contact::ContactSurfaces> contact; // null if disabled
       double                                    max_penetration_local = 0;
-      StableTimeStep                            stable_step;
-      double                                    dt           = 0;
-      double                                    current_time = 0;
-      unsigned int                              n_steps      = 0;
+      /** Fracture energy of the faces failed at t = 0, per type (J/m). */
+      std::array<double, 3> initial_fracture_local = {{0, 0, 0}};
+      StableTimeStep        stable_step;
+      double                dt           = 0;
+      double                current_time = 0;
+      unsigned int          n_steps      = 0;
 
       Vector                     displacement, velocity, force, mass;
       std::vector<double>        inverse_mass; // owned dofs
