@@ -33,6 +33,33 @@ namespace pbx_tests
       return simulation.get();
     }
   };
+
+  /**
+   * Parameter text of the small two-phase specimen the solver tests share:
+   * a 0.6 mm square on the 30 um mesh (20 x 20 crossed squares, 1600
+   * triangles) with two circular grains (grain fraction 0.32 on the mesh).
+   */
+  inline std::string
+  two_grain_specimen()
+  {
+    return "subsection Geometry\n set Side length = 0.6e-3\n"
+           " set Element size = 30e-6\nend\n"
+           "subsection Microstructure\n set Type = circles\n"
+           " subsection circles\n"
+           "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
+           " end\nend\n";
+  }
+
+  /** Contact on, with friction coefficient @p mu on all interface types. */
+  inline std::string
+  contact_with_friction(const std::string &mu)
+  {
+    std::string text = "subsection Contact\n set Enabled = true\n";
+    for (const std::string type : {"Grain", "Matrix", "Interface"})
+      text += " subsection " + type + "\n  set Friction coefficient = " + mu +
+              "\n end\n";
+    return text + "end\n";
+  }
 } // namespace pbx_tests
 
 #endif

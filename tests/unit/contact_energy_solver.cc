@@ -17,21 +17,11 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   for (const std::string mu : {"0.5", "0"})
     {
-      std::string friction;
-      for (const std::string type : {"Grain", "Matrix", "Interface"})
-        friction += " subsection " + type +
-                    "\n  set Friction coefficient = " + mu + "\n end\n";
       pbx_tests::SimulationFromText s(
-        "subsection Geometry\n set Side length = 0.6e-3\n"
-        " set Element size = 30e-6\nend\n"
-        "subsection Microstructure\n set Type = circles\n subsection circles\n"
-        "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
-        " end\nend\n"
+        pbx_tests::two_grain_specimen() +
         "subsection Loading\n set Lateral sides = confined\n"
-        " set Impact velocity = 200\n set Ramp time = 5e-8\nend\n"
-        "subsection Contact\n set Enabled = true\n" +
-        friction +
-        "end\n"
+        " set Impact velocity = 200\n set Ramp time = 5e-8\nend\n" +
+        pbx_tests::contact_with_friction(mu) +
         "subsection Output\n set Test mode = true\nend\n");
       s->advance_to(2.2e-7);
       const auto        e      = s->energies();

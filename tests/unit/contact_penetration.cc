@@ -20,23 +20,15 @@ main(int argc, char **argv)
     std::cout.setstate(std::ios::failbit); // rank 0 prints
   const double                  h = 30e-6;
   pbx_tests::SimulationFromText s(
-    "subsection Geometry\n set Side length = 0.6e-3\n"
-    " set Element size = 30e-6\nend\n"
-    "subsection Microstructure\n set Type = circles\n subsection circles\n"
-    "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
-    " end\nend\n"
+    pbx_tests::two_grain_specimen() +
     "subsection Cohesive law\n subsection Interface\n"
     "  set Maximum traction = 5e6\n"
     "  set Critical normal separation = 0.5e-6\n"
     "  set Critical tangential separation = 0.5e-6\n end\nend\n"
     "subsection Loading\n set Lateral sides = confined\n"
     " set Impact velocity = 50\n set Ramp time = 5e-8\nend\n"
-    "subsection Heat\n set Mode = off\nend\n"
-    "subsection Contact\n set Enabled = true\n"
-    " subsection Grain\n  set Friction coefficient = 0\n end\n"
-    " subsection Matrix\n  set Friction coefficient = 0\n end\n"
-    " subsection Interface\n  set Friction coefficient = 0\n end\n"
-    "end\n"
+    "subsection Heat\n set Mode = off\nend\n" +
+    pbx_tests::contact_with_friction("0") +
     "subsection Output\n set Test mode = true\nend\n");
   s->advance_to(4e-7);
   const auto   e           = s->energies();

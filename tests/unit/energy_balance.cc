@@ -16,13 +16,8 @@ main(int argc, char **argv)
   for (const std::string sides : {"confined", "unconfined"})
     {
       pbx_tests::SimulationFromText s(
-        "subsection Geometry\n set Side length = 0.6e-3\n"
-        " set Element size = 30e-6\nend\n"
-        "subsection Microstructure\n set Type = circles\n subsection circles\n"
-        "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
-        " end\nend\n"
-        "subsection Loading\n set Lateral sides = " +
-        sides +
+        pbx_tests::two_grain_specimen() +
+        "subsection Loading\n set Lateral sides = " + sides +
         "\n set Impact velocity = 5\n set Ramp time = 5e-8\nend\n"
         "subsection Output\n set Test mode = true\nend\n");
       s->advance_to(3e-7);

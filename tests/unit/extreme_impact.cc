@@ -29,19 +29,12 @@ main(int argc, char **argv)
                         {"unconfined", "off", "1"}};
   for (const auto &[sides, heat_mode, mu] : cases)
     {
-      std::string contact = "subsection Contact\n set Enabled = " +
-                            std::string(mu.empty() ? "false" : "true") + "\n";
-      for (const std::string type : {"Grain", "Matrix", "Interface"})
-        if (!mu.empty())
-          contact += " subsection " + type +
-                     "\n  set Friction coefficient = " + mu + "\n end\n";
-      contact += "end\n";
+      const std::string contact =
+        mu.empty() ? "subsection Contact\n set Enabled = false\nend\n" :
+                     pbx_tests::contact_with_friction(mu);
       pbx_tests::SimulationFromText s(
-        "subsection Geometry\n set Side length = 0.6e-3\n"
-        " set Element size = 30e-6\nend\n"
-        "subsection Microstructure\n set Type = circles\n subsection circles\n"
-        "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
-        " end\nend\nsubsection Cohesive law\n set Eta0 = 1e-4\nend\n"
+        pbx_tests::two_grain_specimen() +
+        "subsection Cohesive law\n set Eta0 = 1e-4\nend\n"
         "subsection Loading\n set Lateral sides = " +
         sides +
         "\n set Impact velocity = 500\n set Ramp time = 2e-8\nend\n"

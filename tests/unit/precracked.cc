@@ -17,11 +17,7 @@ main(int argc, char **argv)
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     std::cout.setstate(std::ios::failbit); // rank 0 prints
   pbx_tests::SimulationFromText s(
-    "subsection Geometry\n set Side length = 0.6e-3\n"
-    " set Element size = 30e-6\nend\n"
-    "subsection Microstructure\n set Type = circles\n subsection circles\n"
-    "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
-    " end\nend\n"
+    pbx_tests::two_grain_specimen() +
     "subsection Cohesive law\n set Initially failed fraction = 0.1\n"
     " set Failure seed = 7\nend\n"
     "subsection Loading\n set Lateral sides = confined\n"

@@ -16,11 +16,8 @@ main(int argc, char **argv)
   for (unsigned int run = 0; run < 2; ++run)
     {
       pbx_tests::SimulationFromText s(
-        "subsection Geometry\n set Side length = 0.6e-3\n"
-        " set Element size = 30e-6\nend\n"
-        "subsection Microstructure\n set Type = circles\n subsection circles\n"
-        "  set Grains = 0.2e-3, 0.2e-3, 0.15e-3; 0.42e-3, 0.4e-3, 0.12e-3\n"
-        " end\nend\nsubsection Loading\n set Impact velocity = 20\n"
+        pbx_tests::two_grain_specimen() +
+        "subsection Loading\n set Impact velocity = 20\n"
         " set Ramp time = 5e-8\nend\nsubsection Time\n set End time = 3e-7\n"
         " set Safety factor = " +
         std::string(run == 0 ? "0.8" : "0.4") +
