@@ -349,13 +349,6 @@ namespace pbx
         }
       capacity.compress(dealii::VectorOperation::add);
       flux.compress(dealii::VectorOperation::add);
-      capacity.update_ghost_values();
-      inverse_capacity_local.assign(capacity.locally_owned_size() +
-                                      partitioner->n_ghost_indices(),
-                                    0.);
-      for (unsigned int i = 0; i < inverse_capacity_local.size(); ++i)
-        if (capacity.local_element(i) > 0)
-          inverse_capacity_local[i] = 1. / capacity.local_element(i);
       const unsigned int n_owned = partitioner->locally_owned_size();
       inverse_capacity.assign(n_owned, 0.);
       double limit = std::numeric_limits<double>::max();
@@ -413,14 +406,15 @@ namespace pbx
       bool due = pending_time >= prm.thermal_step_interval * (1 - 1e-12);
       if (!due && prm.maximum_lag > 0)
         {
-          // The rise the waiting heat would make, from this process's
-          // share of it (at a vertex shared with another process a part of
-          // the heat sits there).
+          // The rise the waiting heat would make at each vertex, summed
+          // over the processes first, so that the decision does not depend
+          // on the partition.
+          heat_increment.compress(dealii::VectorOperation::add);
           const double     *q    = heat_increment.begin();
           double            rise = 0;
-          const std::size_t n    = inverse_capacity_local.size();
+          const std::size_t n    = inverse_capacity.size();
           for (std::size_t i = 0; i < n; ++i)
-            rise = std::max(rise, q[i] * inverse_capacity_local[i]);
+            rise = std::max(rise, q[i] * inverse_capacity[i]);
           due = dealii::Utilities::MPI::max(rise, comm) > prm.maximum_lag;
         }
       if (!due)

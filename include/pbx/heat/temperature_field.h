@@ -367,11 +367,10 @@ namespace pbx
 
       Vector                    theta, heat_increment, flux, capacity;
       mutable Vector            output_temperature;
-      std::vector<double>       inverse_capacity;       // owned
-      std::vector<double>       inverse_capacity_local; // owned and ghosts
-      std::vector<unsigned int> cell_dofs_T;            // 3 per flat cell
-      std::vector<double>       conduction;             // 3 per flat cell
-      std::vector<unsigned int> face_dofs_T;            // 2 per flat face
+      std::vector<double>       inverse_capacity; // owned
+      std::vector<unsigned int> cell_dofs_T;      // 3 per flat cell
+      std::vector<double>       conduction;       // 3 per flat cell
+      std::vector<unsigned int> face_dofs_T;      // 2 per flat face
       /** Vertex (local index) of each mechanical x dof (local index). */
       std::vector<unsigned int> node_to_vertex;
       /** (copy, original) local index pairs of identified periodic vertices. */
