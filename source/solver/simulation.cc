@@ -424,6 +424,8 @@ namespace pbx
 
       // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle.
       std::swap(F, F_old);
+      constexpr unsigned int numbers_invalid = ~0u;
+      unsigned int           inverted_cell   = numbers_invalid;
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
         {
           const unsigned int *d  = &mesh.cell_dofs[6 * c];
@@ -433,7 +435,16 @@ namespace pbx
           Fc[1] = u[d[0]] * g[1] + u[d[2]] * g[3] + u[d[4]] * g[5];
           Fc[2] = u[d[1]] * g[0] + u[d[3]] * g[2] + u[d[5]] * g[4];
           Fc[3] = 1 + u[d[1]] * g[1] + u[d[3]] * g[3] + u[d[5]] * g[5];
+          if (!(Fc[0] * Fc[3] - Fc[1] * Fc[2] > 0) &&
+              inverted_cell == numbers_invalid)
+            inverted_cell = c;
         }
+
+      // An inverted cell (det F <= 0, or not finite) ends the run on every
+      // process, with where and when.
+      if (dealii::Utilities::MPI::max(int(inverted_cell != numbers_invalid),
+                                      comm))
+        report_inverted_cell(inverted_cell);
 
       // Stress by each phase's law, on its contiguous batch of cells.
       double viscous = 0;
@@ -626,6 +637,38 @@ namespace pbx
       step_seconds += std::chrono::duration<double>(
                         std::chrono::steady_clock::now() - step_start)
                         .count();
+    }
+    void
+    Simulation::report_inverted_cell(const unsigned int cell) const
+    {
+      // (time, phase, x, y, det F) of this process's first inverted cell, or
+      // a row of NaN
+      std::vector<double> mine(5, std::numeric_limits<double>::quiet_NaN());
+      if (cell != ~0u)
+        {
+          const double *X  = &mesh.cell_vertices[6 * cell];
+          const double *Fc = &F[4 * cell];
+          mine             = {current_time,
+                              double(cell >= mesh.phase_begin[1]),
+                              (X[0] + X[2] + X[4]) / 3,
+                              (X[1] + X[3] + X[5]) / 3,
+                              Fc[0] * Fc[3] - Fc[1] * Fc[2]};
+        }
+      const auto all = dealii::Utilities::MPI::all_gather(comm, mine);
+      for (const auto &row : all)
+        if (!std::isnan(row[2]))
+          {
+            std::ostringstream message;
+            message << "At t = " << row[0] << " s the "
+                    << (row[1] > 0 ? "grain" : "binder") << " cell centred at ("
+                    << row[2] * 1e3 << ", " << row[3] * 1e3
+                    << ") mm is inverted (det F = " << row[4]
+                    << "): the mesh cannot follow the deformation there. A "
+                       "longer Loading/Ramp time, a lower Impact velocity or "
+                       "a finer mesh may help.";
+            throw StepFailure(message.str());
+          }
+      throw StepFailure("A cell is inverted (det F is not finite).");
     }
   } // namespace Solver
 } // namespace pbx

@@ -458,8 +458,9 @@ namespace pbx
     }
 
     void
-    Simulation::write_summary(const double wall_time,
-                              const bool   interrupted) const
+    Simulation::write_summary(const double       wall_time,
+                              const bool         interrupted,
+                              const std::string &stop_reason) const
     {
       const auto failed = failed_faces();
       // faces handed to contact, node pairs and slave nodes in contact now
@@ -531,6 +532,8 @@ namespace pbx
         << "time_step: " << dt << "\n"
         << "end_time: " << current_time << "\n"
         << "interrupted: " << (interrupted ? "yes" : "no") << "\n"
+        << (stop_reason.empty() ? std::string() :
+                                  "stopped_by: " + stop_reason + "\n")
         << "wall_time: " << wall_time << "\n"
         << "step_time_ms: " << 1e3 * step_seconds / std::max(1u, n_steps)
         << "\n"
@@ -633,54 +636,65 @@ namespace pbx
       double next_progress_wall = 1.0;
       bool   interrupted        = false;
       const double tolerance    = 1e-9 * dt;
-      while (current_time < end_time - tolerance)
+      std::string  stop_reason;
+      try
         {
-          const bool history_due =
-            current_time + dt >= next_history - tolerance ||
-            current_time + 2 * dt >= end_time;
-          make_one_step(history_due);
-          if (history_due)
+          while (current_time < end_time - tolerance)
             {
-              write_history_row(stress_strain, energy);
-              while (next_history <= current_time + tolerance)
-                next_history += history_interval;
+              const bool history_due =
+                current_time + dt >= next_history - tolerance ||
+                current_time + 2 * dt >= end_time;
+              make_one_step(history_due);
+              if (history_due)
+                {
+                  write_history_row(stress_strain, energy);
+                  while (next_history <= current_time + tolerance)
+                    next_history += history_interval;
+                }
+              if (current_time >= next_field - tolerance)
+                {
+                  write_fields(cycle++);
+                  while (next_field <= current_time + tolerance)
+                    next_field += field_interval;
+                }
+              if (progress && timer.wall_time() >= next_progress_wall)
+                {
+                  const HistoryPoint p       = history_points.back();
+                  const double       elapsed = timer.wall_time();
+                  const double eta = elapsed * (end_time / current_time - 1);
+                  std::cout << "\r  step " << n_steps << "  t = " << std::fixed
+                            << std::setprecision(3) << current_time * 1e6
+                            << " us  strain = " << std::setprecision(2)
+                            << p.strain * 100
+                            << " %  stress = " << std::setprecision(1)
+                            << p.stress * 1e-6 << " MPa  ETA " << duration(eta)
+                            << "    " << std::defaultfloat << std::flush;
+                  next_progress_wall = elapsed + 1.0;
+                }
+              if (n_steps % 64 == 0 &&
+                  dealii::Utilities::MPI::max(int(interrupt_requested), comm))
+                {
+                  interrupted = true;
+                  break;
+                }
+              const HistoryPoint &last = history_points.back();
+              if (!std::isfinite(last.stress))
+                throw StepFailure(
+                  "The solution is no longer finite at step " +
+                  std::to_string(n_steps) +
+                  "; the time step may be too large for this scene.");
             }
-          if (current_time >= next_field - tolerance)
-            {
-              write_fields(cycle++);
-              while (next_field <= current_time + tolerance)
-                next_field += field_interval;
-            }
-          if (progress && timer.wall_time() >= next_progress_wall)
-            {
-              const HistoryPoint p       = history_points.back();
-              const double       elapsed = timer.wall_time();
-              const double       eta = elapsed * (end_time / current_time - 1);
-              std::cout << "\r  step " << n_steps << "  t = " << std::fixed
-                        << std::setprecision(3) << current_time * 1e6
-                        << " us  strain = " << std::setprecision(2)
-                        << p.strain * 100
-                        << " %  stress = " << std::setprecision(1)
-                        << p.stress * 1e-6 << " MPa  ETA " << duration(eta)
-                        << "    " << std::defaultfloat << std::flush;
-              next_progress_wall = elapsed + 1.0;
-            }
-          if (n_steps % 64 == 0 &&
-              dealii::Utilities::MPI::max(int(interrupt_requested), comm))
-            {
-              interrupted = true;
-              break;
-            }
-          const HistoryPoint &last = history_points.back();
-          AssertThrow(std::isfinite(last.stress),
-                      dealii::ExcMessage(
-                        "The solution is no longer finite at step " +
-                        std::to_string(n_steps) +
-                        "; the time step may be too large for this scene."));
+        }
+      catch (const StepFailure &failure)
+        {
+          // Everything so far is written as for an interruption; the error
+          // follows.
+          interrupted = true;
+          stop_reason = failure.what();
         }
       if (progress)
         std::cout << "\n";
-      if (interrupted)
+      if (interrupted && stop_reason.empty())
         {
           pcout << "\nInterrupted at t = " << current_time
                 << " s: writing the results so far.\n";
@@ -710,7 +724,14 @@ namespace pbx
               << rounded(e.cohesive_recoverable, 5) << ", fracture "
               << rounded(e.fracture[0] + e.fracture[1] + e.fracture[2], 5)
               << "\n";
-      write_summary(timer.wall_time(), interrupted);
+      write_summary(timer.wall_time(), interrupted, stop_reason);
+      if (!stop_reason.empty())
+        {
+          std::ostringstream where;
+          where << " The results up to t = " << current_time << " s are in "
+                << output_directory << "/.";
+          AssertThrow(false, dealii::ExcMessage(stop_reason + where.str()));
+        }
       if (!test_mode)
         pcout << "results in " << output_directory << "/\n";
     }

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,17 @@ namespace pbx
     struct HistoryPoint
     {
       double time, strain, stress;
+    };
+
+    /**
+     * The time loop cannot go on (an inverted cell, a solution that is no
+     * longer finite); thrown on every process at once. Simulation::run()
+     * writes the results so far before it passes the message on.
+     */
+    class StepFailure : public std::runtime_error
+    {
+    public:
+      using std::runtime_error::runtime_error;
     };
 
     /**
@@ -248,7 +260,13 @@ namespace pbx
       write_cracks(const unsigned int cycle);
 
       void
-      write_summary(const double wall_time, const bool interrupted) const;
+      write_summary(const double       wall_time,
+                    const bool         interrupted,
+                    const std::string &stop_reason = "") const;
+
+      /** Throw StepFailure naming the first inverted cell (collective). */
+      [[noreturn]] void
+      report_inverted_cell(const unsigned int cell) const;
 
       std::vector<std::pair<double, std::string>> solution_records,
         crack_records;
