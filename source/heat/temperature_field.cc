@@ -37,7 +37,7 @@ namespace pbx
         "off: no temperature field (the temperature stays at the initial "
         "one); adiabatic: viscous and frictional heat raise the vertex "
         "temperatures, no conduction; conduction: and heat conducts between "
-        "vertices (explicit, see Conduction interval).");
+        "vertices (explicit, see Thermal step interval).");
       prm.declare_entry("Binder conductivity",
                         "0.14",
                         dealii::Patterns::Double(0),
