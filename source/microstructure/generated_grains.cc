@@ -77,6 +77,31 @@ namespace pbx
       return o;
     }
 
+    void
+    GeneratedGrains::declare_normal_size(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("Mean diameter",
+                        "1.5e-4",
+                        dealii::Patterns::Double(0),
+                        "Mean grain diameter (equivalent diameter "
+                        "sqrt(4 A / pi) of a grain of area A). Units: m.");
+      prm.declare_entry("Diameter SD",
+                        "4e-5",
+                        dealii::Patterns::Double(0),
+                        "Standard deviation of the grain diameter. Units: m.");
+    }
+
+    SizeDistribution
+    GeneratedGrains::read_normal_size(dealii::ParameterHandler &prm) const
+    {
+      const double mean = prm.get_double("Mean diameter"),
+                   sd   = prm.get_double("Diameter SD");
+      return SizeDistribution({{mean, sd, 1.0}},
+                              options.minimum_diameter,
+                              mean + 4 * sd,
+                              "Microstructure/" + name);
+    }
+
     GeneratedGrains::GeneratedGrains(const std::string &name,
                                      const double       side_length,
                                      const Options     &options)

@@ -544,8 +544,7 @@ namespace pbx
         {
           contact->add_forces(u, f, with_energy);
           max_penetration_local =
-            std::max(max_penetration_local,
-                     contact->statistics().max_penetration);
+            std::max(max_penetration_local, contact->last_max_penetration());
           for (unsigned int t = 0; t < 3; ++t)
             friction_local[t] += contact->step_friction().work[t];
           if (with_energy)

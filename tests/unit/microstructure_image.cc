@@ -23,6 +23,22 @@ namespace
     return std::hypot(x - 0.3, y - 0.4) < 0.2 ||
            std::hypot(x - 0.7, y - 0.7) < 0.15;
   }
+
+  /** Pixel centres of an n x n image where @p m disagrees with pattern(). */
+  unsigned int
+  pixels_off_pattern(const pbx::Microstructure::Microstructure &m,
+                     const unsigned int                         n)
+  {
+    unsigned int wrong = 0;
+    for (unsigned int r = 0; r < n; ++r)
+      for (unsigned int c = 0; c < n; ++c)
+        {
+          const double x = (c + 0.5) / n, y = 1 - (r + 0.5) / n;
+          wrong +=
+            ((m.phase_at(x, y) == pbx::Microstructure::grain) != pattern(x, y));
+        }
+    return wrong;
+  }
 } // namespace
 
 int
@@ -111,13 +127,7 @@ main()
       make_microstructure("image",
                           {{"File", "gray.png"}, {"Grain side", "dark"}},
                           1.0);
-    unsigned int wrong = 0;
-    for (unsigned int r = 0; r < n; ++r)
-      for (unsigned int c = 0; c < n; ++c)
-        {
-          const double x = (c + 0.5) / n, y = 1 - (r + 0.5) / n;
-          wrong += ((m->phase_at(x, y) == ms::grain) != pattern(x, y));
-        }
+    const unsigned int wrong = pixels_off_pattern(*m, n);
     check(wrong == 0, "noisy gray PNG, dark grain, Otsu threshold");
     const int t = ms::Image::otsu_threshold(image);
     check(t > 80 && t < 170, "Otsu threshold between the two gray levels");
@@ -149,13 +159,7 @@ main()
       make_microstructure("image",
                           {{"File", "rgb.png"}, {"Threshold", "0.5"}},
                           1.0);
-    unsigned int wrong = 0;
-    for (unsigned int r = 0; r < n; ++r)
-      for (unsigned int c = 0; c < n; ++c)
-        {
-          const double x = (c + 0.5) / n, y = 1 - (r + 0.5) / n;
-          wrong += ((m->phase_at(x, y) == ms::grain) != pattern(x, y));
-        }
+    const unsigned int wrong = pixels_off_pattern(*m, n);
     check(wrong == 0, "RGB PNG, bright grain, threshold 0.5");
     std::remove("rgb.png");
   }
@@ -169,14 +173,8 @@ main()
         out.put(pattern((c + 0.5) / n, 1 - (r + 0.5) / n) ? char(250) :
                                                             char(10));
     out.close();
-    const auto   m = make_microstructure("image", {{"File", "image.pgm"}}, 1.0);
-    unsigned int wrong = 0;
-    for (unsigned int r = 0; r < n; ++r)
-      for (unsigned int c = 0; c < n; ++c)
-        {
-          const double x = (c + 0.5) / n, y = 1 - (r + 0.5) / n;
-          wrong += ((m->phase_at(x, y) == ms::grain) != pattern(x, y));
-        }
+    const auto m = make_microstructure("image", {{"File", "image.pgm"}}, 1.0);
+    const unsigned int wrong = pixels_off_pattern(*m, n);
     check(wrong == 0, "binary PGM, automatic threshold");
     std::remove("image.pgm");
   }

@@ -155,6 +155,16 @@ namespace pbx
         return friction;
       }
 
+      /**
+       * Largest penetration of the last add_forces() (m), as
+       * Statistics::max_penetration, without the cost of statistics().
+       */
+      double
+      last_max_penetration() const
+      {
+        return max_penetration;
+      }
+
       /** Recoverable contact energy at the last add_forces(true) (J/m). */
       double
       stored_energy() const

@@ -56,6 +56,13 @@ namespace pbx
       static Options
       read_common_parameters(dealii::ParameterHandler &prm);
 
+      /**
+       * Declare "Mean diameter" and "Diameter SD" of a normal size
+       * distribution (in the current subsection).
+       */
+      static void
+      declare_normal_size(dealii::ParameterHandler &prm);
+
       std::string
       description() const override;
 
@@ -83,6 +90,13 @@ namespace pbx
       }
 
     protected:
+      /**
+       * The normal size distribution of declare_normal_size(), truncated to
+       * [Minimum diameter, mean + 4 SD].
+       */
+      SizeDistribution
+      read_normal_size(dealii::ParameterHandler &prm) const;
+
       /** @p name: type name, used in messages. */
       GeneratedGrains(const std::string &name,
                       const double       side_length,
