@@ -38,10 +38,11 @@ set(PBX_SOURCES
   source/microstructure/image.cc
   source/microstructure/statistics.cc
   source/contact/contact_surfaces.cc
-  source/contact/friction_law.cc
+  source/contact/contact_laws.cc
   source/heat/temperature_field.cc
   source/solver/flat_mesh.cc
   source/solver/stable_time_step.cc
+  source/solver/time_stepping.cc
   source/solver/simulation.cc
   source/solver/simulation_run.cc
   )

@@ -1,6 +1,8 @@
+#include <pbx/cohesive/face_frame.h>
 #include <pbx/contact/contact_surfaces.h>
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <boost/geometry/algorithms/intersects.hpp>
 #include <boost/geometry/geometries/box.hpp>
@@ -37,9 +39,9 @@ namespace pbx
     {
       constexpr unsigned char failed_flag   = 1;
       constexpr unsigned char released_flag = 2;
-      /** Handed over since the last call: the friction state starts from
-       * the current tangential separation. */
-      constexpr unsigned char new_flag = 4;
+      /** A face of the ghost layer: its pairs are another process's. */
+      constexpr unsigned char ghost_flag = 4;
+
 
       /** Tolerance on the segment parameter xi of a node-to-segment
        * contact. */
@@ -71,6 +73,8 @@ namespace pbx
       AssertThrow(mesh.element_size > 0 && mesh.side_length > 0,
                   dealii::ExcMessage("Contact: the mesh view needs the "
                                      "element size and the side length."));
+      for (unsigned int g = 0; g < mesh.n_ghost_faces; ++g)
+        ghost_of_key[mesh.ghost_face_key[g]] = g;
     }
 
     ContactSurfaces::~ContactSurfaces() = default;
@@ -88,17 +92,26 @@ namespace pbx
     void
     ContactSurfaces::add_slave(const unsigned int segment,
                                const unsigned int node,
-                               const unsigned int pair,
-                               const double       weight)
+                               const unsigned int pair)
     {
       const Segment &m = segments[segment];
       Slave          s;
       s.dofs    = {{m.dofs[2 * node], m.dofs[2 * node + 1]}};
       s.X       = {{m.X[2 * node], m.X[2 * node + 1]}};
-      s.weight  = weight;
       s.segment = segment;
       s.pair    = pair;
       s.phase   = m.phase;
+      // A node on two contact sides of its cell is one contact point: the
+      // second entry is its twin and stays silent while the first is in
+      // contact.
+      const auto first = slave_of_dof.find(s.dofs[0]);
+      if (first == slave_of_dof.end())
+        slave_of_dof[s.dofs[0]] = slaves.size();
+      else
+        {
+          s.twin                     = first->second;
+          slaves[first->second].twin = slaves.size();
+        }
       slaves.push_back(s);
       candidates.emplace_back();
     }
@@ -106,39 +119,55 @@ namespace pbx
     void
     ContactSurfaces::register_face(const unsigned int k)
     {
-      AssertIndexRange(k, mesh.n_faces);
-      const unsigned int r  = pair_weight.size();
-      face_index[k]         = r;
-      const unsigned int *d = &mesh.face_dofs[8 * k];
+      // Faces n_faces + g are the ghost layer's face g.
+      const bool         is_ghost = k >= mesh.n_faces;
+      const unsigned int g        = k - mesh.n_faces;
+      AssertIndexRange(k, mesh.n_faces + mesh.n_ghost_faces);
+      const unsigned int r = pair_weight.size();
+      face_index[k]        = r;
+      const unsigned int *d =
+        is_ghost ? &mesh.ghost_face_dofs[8 * g] : &mesh.face_dofs[8 * k];
+      const double *tangent =
+        is_ghost ? &mesh.ghost_face_tangent[2 * g] : &mesh.face_tangent[2 * k];
       pair_dofs.insert(pair_dofs.end(), d, d + 8);
-      pair_tangent.push_back(mesh.face_tangent[2 * k]);
-      pair_tangent.push_back(mesh.face_tangent[2 * k + 1]);
-      const double w = mesh.face_weight[k];
+      pair_tangent.push_back(tangent[0]);
+      pair_tangent.push_back(tangent[1]);
+      const double w =
+        is_ghost ? mesh.ghost_face_weight[g] : mesh.face_weight[k];
       pair_weight.push_back(w);
-      const unsigned char type = mesh.face_type[k];
+      const unsigned char type =
+        is_ghost ? mesh.ghost_face_type[g] : mesh.face_type[k];
       pair_type.push_back(type);
 
-      const int cm = mesh.face_cells[2 * k], cp = mesh.face_cells[2 * k + 1];
-      const unsigned char phase_minus =
-        cm >= 0 ? (static_cast<unsigned int>(cm) >= mesh.first_grain_cell) :
-                  (type == Cohesive::grain);
-      unsigned char phase_plus;
-      if (cp >= 0)
-        phase_plus = static_cast<unsigned int>(cp) >= mesh.first_grain_cell;
-      else if (type == Cohesive::interface)
-        phase_plus = 1 - phase_minus;
+      unsigned char phase_minus, phase_plus;
+      if (is_ghost)
+        {
+          phase_minus = mesh.ghost_face_phases[2 * g];
+          phase_plus  = mesh.ghost_face_phases[2 * g + 1];
+        }
       else
-        phase_plus = phase_minus;
+        {
+          const int cm = mesh.face_cells[2 * k],
+                    cp = mesh.face_cells[2 * k + 1];
+          phase_minus =
+            cm >= 0 ? (static_cast<unsigned int>(cm) >= mesh.first_grain_cell) :
+                      (type == Cohesive::grain);
+          if (cp >= 0)
+            phase_plus = static_cast<unsigned int>(cp) >= mesh.first_grain_cell;
+          else if (type == Cohesive::interface)
+            phase_plus = 1 - phase_minus;
+          else
+            phase_plus = phase_minus;
+        }
       pair_phase.push_back(phase_minus);
       pair_phase.push_back(phase_plus);
-      pair_flags.push_back(0);
-      pair_flags.push_back(0);
-      pair_states.emplace_back();
-      pair_states.emplace_back();
+      pair_flags.push_back(is_ghost ? ghost_flag : 0);
+      pair_flags.push_back(is_ghost ? ghost_flag : 0);
 
       // Minus side from b to a, plus side from a to b: the right normal of
       // each is the outward normal of its cell.
-      const double *X = &mesh.face_vertices[4 * k];
+      const double *X = is_ghost ? &mesh.ghost_face_vertices[4 * g] :
+                                   &mesh.face_vertices[4 * k];
       pair_segment_base.push_back(segments.size());
       const unsigned int minus = add_segment({{d[4], d[5], d[0], d[1]}},
                                              {{X[2], X[3], X[0], X[1]}},
@@ -148,10 +177,10 @@ namespace pbx
                                             phase_plus);
       // Slaves a-, b-, a+, b+.
       pair_slave_base.push_back(slaves.size());
-      add_slave(minus, 1, 2 * r, w);
-      add_slave(minus, 0, 2 * r + 1, w);
-      add_slave(plus, 0, 2 * r, w);
-      add_slave(plus, 1, 2 * r + 1, w);
+      add_slave(minus, 1, 2 * r);
+      add_slave(minus, 0, 2 * r + 1);
+      add_slave(plus, 0, 2 * r);
+      add_slave(plus, 1, 2 * r + 1);
     }
 
     void
@@ -162,11 +191,18 @@ namespace pbx
         return;
       const double L   = mesh.side_length;
       const double tol = 1e-6 * mesh.element_size;
-      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+      // Owned cells, then ghost cells (their sides are segments for the
+      // nodes of this process; their own nodes are their owner's slaves).
+      for (unsigned int c = 0; c < mesh.n_cells + mesh.n_ghost_cells; ++c)
         {
-          const double       *X     = &mesh.cell_vertices[6 * c];
-          const unsigned int *d     = &mesh.cell_dofs[6 * c];
-          const unsigned char phase = c >= mesh.first_grain_cell;
+          const bool          is_ghost = c >= mesh.n_cells;
+          const unsigned int  g        = c - mesh.n_cells;
+          const double       *X = is_ghost ? &mesh.ghost_cell_vertices[6 * g] :
+                                             &mesh.cell_vertices[6 * c];
+          const unsigned int *d =
+            is_ghost ? &mesh.ghost_cell_dofs[6 * g] : &mesh.cell_dofs[6 * c];
+          const unsigned char phase =
+            is_ghost ? mesh.ghost_cell_phase[g] : c >= mesh.first_grain_cell;
           for (unsigned int i = 0; i < 3; ++i)
             {
               const unsigned int j = (i + 1) % 3;
@@ -181,35 +217,35 @@ namespace pbx
                 add_segment({{d[2 * i], d[2 * i + 1], d[2 * j], d[2 * j + 1]}},
                             {{X[2 * i], X[2 * i + 1], X[2 * j], X[2 * j + 1]}},
                             phase);
-              const double w = 0.5 * std::hypot(X[2 * j] - X[2 * i],
-                                                X[2 * j + 1] - X[2 * i + 1]);
-              add_slave(m, 0, invalid, w);
-              add_slave(m, 1, invalid, w);
+              add_slave(m, 0, invalid);
+              add_slave(m, 1, invalid);
             }
         }
     }
 
     void
-    ContactSurfaces::track(const unsigned int dof, const double *u)
+    ContactSurfaces::track(const unsigned int dof_x,
+                           const unsigned int dof_y,
+                           const double      *u)
     {
-      if (tracked_index.find(dof) != tracked_index.end())
+      if (tracked_index.find(dof_x) != tracked_index.end())
         return;
-      tracked_index[dof] = tracked_dofs.size();
-      tracked_dofs.push_back(dof);
-      tracked_reference.push_back(u[dof]);
-      tracked_reference.push_back(u[dof + 1]);
+      tracked_index[dof_x] = tracked_dofs.size() / 2;
+      tracked_dofs.push_back(dof_x);
+      tracked_dofs.push_back(dof_y);
+      tracked_reference.push_back(u[dof_x]);
+      tracked_reference.push_back(u[dof_y]);
     }
 
     double
     ContactSurfaces::max_motion(const double *u) const
     {
       double max2 = 0;
-      for (unsigned int i = 0; i < tracked_dofs.size(); ++i)
+      for (unsigned int i = 0; i < tracked_dofs.size(); i += 2)
         {
-          const unsigned int d  = tracked_dofs[i];
-          const double       dx = u[d] - tracked_reference[2 * i];
-          const double       dy = u[d + 1] - tracked_reference[2 * i + 1];
-          max2                  = std::max(max2, dx * dx + dy * dy);
+          const double dx = u[tracked_dofs[i]] - tracked_reference[i];
+          const double dy = u[tracked_dofs[i + 1]] - tracked_reference[i + 1];
+          max2            = std::max(max2, dx * dx + dy * dy);
         }
       return std::sqrt(max2);
     }
@@ -275,10 +311,7 @@ namespace pbx
         trees = std::make_unique<SearchTrees>();
       ++n_rebuilds;
       for (unsigned int i = 0; i < tracked_dofs.size(); ++i)
-        {
-          tracked_reference[2 * i]     = u[tracked_dofs[i]];
-          tracked_reference[2 * i + 1] = u[tracked_dofs[i] + 1];
-        }
+        tracked_reference[i] = u[tracked_dofs[i]];
       auto &seg = trees->segment_scratch;
       seg.clear();
       seg.reserve(segments.size());
@@ -329,7 +362,7 @@ namespace pbx
               register_face(k);
               it = face_index.find(k);
             }
-          pair_flags[2 * it->second + entry % 2] |= failed_flag | new_flag;
+          pair_flags[2 * it->second + entry % 2] |= failed_flag;
         }
       pending.clear();
       if (segments.size() == first_segment)
@@ -339,7 +372,7 @@ namespace pbx
         {
           for (unsigned int k = first_segment; k < segments.size(); ++k)
             for (unsigned int i = 0; i < 4; i += 2)
-              track(segments[k].dofs[i], u);
+              track(segments[k].dofs[i], segments[k].dofs[i + 1], u);
           rebuild_search(u);
           return;
         }
@@ -370,224 +403,181 @@ namespace pbx
         }
       for (unsigned int k = first_segment; k < segments.size(); ++k)
         for (unsigned int i = 0; i < 4; i += 2)
-          track(segments[k].dofs[i], u);
+          track(segments[k].dofs[i], segments[k].dofs[i + 1], u);
+    }
+
+    // ---------------------------------------------------------------------
+    // Constraints of the step
+    // ---------------------------------------------------------------------
+
+    void
+    ContactSurfaces::finish_constraint(Constraint      &c,
+                                       const StepState &state,
+                                       const double     held)
+    {
+      const double *v    = state.velocity->begin();
+      const double *f    = state.force->begin();
+      const double *minv = state.inverse_mass->begin();
+      const double  dt   = state.time_step;
+      c.wn_before = c.wt_before = c.wn_old = c.wt_old = 0;
+      for (unsigned int i = 0; i < c.n_nodes; ++i)
+        {
+          const unsigned int dx = c.dofs[i][0], dy = c.dofs[i][1];
+          const double       vx = v[dx], vy = v[dy];
+          // v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n
+          const double ox = vx - dt * f[dx] * minv[dx];
+          const double oy = vy - dt * f[dy] * minv[dy];
+          c.wn_before += c.cn[i] * (c.nx * vx + c.ny * vy);
+          c.wt_before += c.ct[i] * (c.tx * vx + c.ty * vy);
+          c.wn_old += c.cn[i] * (c.nx * ox + c.ny * oy);
+          c.wt_old += c.ct[i] * (c.tx * ox + c.ty * oy);
+          touched.push_back(dx);
+          touched.push_back(dy);
+        }
+      // g(u* + dt dv) = g* + dt B.dv >= held
+      c.required = c.wn_before + (held - c.gap) / dt;
+      constraints.push_back(c);
     }
 
     void
-    ContactSurfaces::book(const unsigned int type, const double work)
+    ContactSurfaces::collect_pair_constraints(const StepState &state)
     {
-      friction.add(type, work);
-    }
-
-    void
-    ContactSurfaces::pair_forces(const double *u,
-                                 double       *f,
-                                 const bool    with_energy)
-    {
-      const double release = laws.release_slip;
+      const double *u       = state.displacement->begin();
+      const double *v       = state.velocity->begin();
+      const double  dt      = state.time_step;
+      const double  release = laws.release_slip;
       for (unsigned int r = 0; r < pair_weight.size(); ++r)
         {
           unsigned char *flags = &pair_flags[2 * r];
-          if (flags[0] == 0 && flags[1] == 0)
+          if (!((flags[0] | flags[1]) & failed_flag) ||
+              ((flags[0] & released_flag) && (flags[1] & released_flag)))
             continue;
           const unsigned int *d = &pair_dofs[8 * r];
-          double              tx =
-            pair_tangent[2 * r] + 0.5 * (u[d[4]] + u[d[6]] - u[d[0]] - u[d[2]]);
-          double ty = pair_tangent[2 * r + 1] +
-                      0.5 * (u[d[5]] + u[d[7]] - u[d[1]] - u[d[3]]);
-          const double inv_length = 1. / std::sqrt(tx * tx + ty * ty);
-          tx *= inv_length;
-          ty *= inv_length;
-          const double       nx = -ty, ny = tx;
-          const double       w    = pair_weight[r];
-          const unsigned int type = pair_type[r];
-          const FrictionLaw &law  = laws.law(type);
+          // The face at the predicted positions and at the start of the step
+          // (u^n = u* - dt v^{n+1/2}), on a local copy of its eight dofs.
+          static constexpr unsigned int local[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+          double                        u_old[8];
+          for (unsigned int i = 0; i < 8; ++i)
+            u_old[i] = u[d[i]] - dt * v[d[i]];
+          const Cohesive::FaceFrame frame(u, d, &pair_tangent[2 * r]);
+          const Cohesive::FaceFrame frame_old(u_old,
+                                              local,
+                                              &pair_tangent[2 * r]);
+          const double              length = 2 * pair_weight[r];
+          const unsigned int        type   = pair_type[r];
           for (unsigned int pair = 0; pair < 2; ++pair)
             {
-              if (!(flags[pair] & failed_flag))
+              if (!(flags[pair] & failed_flag) || (flags[pair] & released_flag))
                 continue;
-              const unsigned int *e     = d + 4 * pair;
-              const double        jx    = u[e[2]] - u[e[0]];
-              const double        jy    = u[e[3]] - u[e[1]];
-              const double        dn    = jx * nx + jy * ny;
-              const double        dt    = jx * tx + jy * ty;
-              FrictionState      &state = pair_states[2 * r + pair];
-              if (flags[pair] & new_flag)
+              double dn, dt_, dn_old, dt_old;
+              frame.separation(u, d, pair, dn, dt_);
+              frame_old.separation(u_old, local, pair, dn_old, dt_old);
+              if (dn * dn + dt_ * dt_ > release * release * length * length ||
+                  frame.inv_length * length > 2.)
                 {
-                  // The tangential separation reached while the face failed
-                  // is not frictional slip.
-                  flags[pair] &= ~new_flag;
-                  state.tangential_separation = dt;
-                  state.tangential_traction   = 0;
-                }
-              Slave             &minus  = slaves[pair_slave_base[r] + pair];
-              Slave             &plus   = slaves[pair_slave_base[r] + 2 + pair];
-              const double       length = 2 * w;
-              const unsigned int minus_segment = pair_segment_base[r];
-              const unsigned int plus_segment  = minus_segment + 1;
-              if (std::abs(dt) > release * length)
-                {
-                  if (!(flags[pair] & released_flag))
-                    {
-                      // Each node continues against the partner side from
-                      // the material point it touched at the last
-                      // evaluation, placed so that its slip in this call is
-                      // the increment of the pair's tangential separation.
-                      flags[pair] |= released_flag;
-                      const double increment = dt - state.tangential_separation;
-                      for (Slave *s : {&minus, &plus})
-                        {
-                          const unsigned int master =
-                            s == &minus ? plus_segment : minus_segment;
-                          const Segment &m  = segments[master];
-                          const double   x1 = m.X[0] + u[m.dofs[0]];
-                          const double   y1 = m.X[1] + u[m.dofs[1]];
-                          const double   ex = m.X[2] + u[m.dofs[2]] - x1;
-                          const double   ey = m.X[3] + u[m.dofs[3]] - y1;
-                          const double   l2 = ex * ex + ey * ey;
-                          const double   rx = s->X[0] + u[s->dofs[0]] - x1;
-                          const double   ry = s->X[1] + u[s->dofs[1]] - y1;
-                          const double   xi = (rx * ex + ry * ey) / l2;
-                          // The penetration it starts with is the pair's,
-                          // whatever the geometric gap (offset: see
-                          // slave_forces()).
-                          const double gap =
-                            (rx * ey - ry * ex) / std::sqrt(l2);
-                          s->offset      = std::min(0., gap - std::min(0., dn));
-                          s->penetration = gap - s->offset;
-                          s->shift       = 0;
-                          s->master      = master;
-                          s->tau         = state.tangential_traction;
-                          s->xi          = xi + increment / std::sqrt(l2);
-                        }
-                    }
+                  // Large sliding or opening, or a face whose two sides
+                  // have turned against each other so that its mid-surface
+                  // has shrunk to half its length: the two nodes continue as
+                  // slaves of the partner side, for good.
+                  flags[pair] |= released_flag;
                   continue;
                 }
-              if (flags[pair] & released_flag)
+              if (flags[pair] & ghost_flag)
+                continue; // the pair is its face's process's
+              // A penetration the pair starts the step with (it failed in
+              // compression) is held, not pushed out.
+              const double held = std::min(0., dn_old);
+              if (dn >= held)
+                continue;
+              // Gap gradient: -n on the minus node and +n on the plus node,
+              // with n held fixed. (Differentiating n too would couple the
+              // two pairs of the face through the turn of its mid-surface:
+              // the corrector then turns the face to open one pair, which
+              // the bulk undoes every step.)
+              Constraint c;
+              c.n_nodes = 2;
+              for (unsigned int side = 0; side < 2; ++side)
                 {
-                  // Back to the pair: its tangential traction is the mean of
-                  // the two nodes' (zero for a node out of contact), the
-                  // stick energy lost by averaging is released, and the
-                  // increment of this call is the slip of the nodes since
-                  // their last contact points.
-                  flags[pair] &= ~released_flag;
-                  double       tau = 0, energy = 0, slip = 0;
-                  unsigned int n = 0;
-                  for (const Slave *s : {&minus, &plus})
-                    if (s->master != invalid)
-                      {
-                        tau += 0.5 * s->tau;
-                        energy += 0.5 * w * law.tangential_energy(s->tau);
-                        const Segment &o = segments[s->master];
-                        const double   cx =
-                          (1 - s->xi) * (o.X[0] + u[o.dofs[0]]) +
-                          s->xi * (o.X[2] + u[o.dofs[2]]) + s->shift;
-                        const double cy =
-                          (1 - s->xi) * (o.X[1] + u[o.dofs[1]]) +
-                          s->xi * (o.X[3] + u[o.dofs[3]]);
-                        const double along =
-                          (s->X[0] + u[s->dofs[0]] - cx) * tx +
-                          (s->X[1] + u[s->dofs[1]] - cy) * ty;
-                        slip += s == &minus ? along : -along;
-                        ++n;
-                      }
-                  const double released =
-                    energy - w * law.tangential_energy(tau);
-                  if (released > 0.)
-                    {
-                      book(type, released);
-                      double h_minus, h_plus;
-                      partition.split(released,
-                                      pair_phase[2 * r],
-                                      pair_phase[2 * r + 1],
-                                      h_minus,
-                                      h_plus);
-                      add_heat(e[0], h_minus);
-                      add_heat(e[2], h_plus);
-                    }
-                  state.tangential_traction   = tau;
-                  state.tangential_separation = n > 0 ? dt + slip / n : dt;
-                  minus.master = plus.master = invalid;
-                  minus.tau = plus.tau = 0;
+                  const unsigned int node = 2 * pair + side; // minus, plus
+                  c.dofs[side][0]         = d[2 * node];
+                  c.dofs[side][1]         = d[2 * node + 1];
+                  c.cn[side] = c.ct[side] = side == 0 ? -1. : 1.;
+                  c.side[side]            = side;
+                  c.share[side]           = 1;
                 }
-              double       tn, tt;
-              const double work = w * law.traction(dn, dt, state, tn, tt);
-              if (tn != 0.)
-                {
-                  ++n_closed_pairs;
-                  max_penetration = std::max(max_penetration, -dn);
-                  const double fx = w * (tn * nx + tt * tx);
-                  const double fy = w * (tn * ny + tt * ty);
-                  f[e[0]] += fx;
-                  f[e[1]] += fy;
-                  f[e[2]] -= fx;
-                  f[e[3]] -= fy;
-                  if (with_energy)
-                    stored +=
-                      w * law.stored_energy(dn, state.tangential_traction);
-                }
-              if (work > 0.)
-                {
-                  book(type, work);
-                  double h_minus, h_plus;
-                  partition.split(work,
-                                  pair_phase[2 * r],
-                                  pair_phase[2 * r + 1],
-                                  h_minus,
-                                  h_plus);
-                  add_heat(e[0], h_minus);
-                  add_heat(e[2], h_plus);
-                }
+              c.nx       = frame.nx;
+              c.ny       = frame.ny;
+              c.tx       = frame.tx;
+              c.ty       = frame.ty;
+              c.gap      = dn;
+              c.mu       = laws.friction_coefficient(type);
+              c.type     = type;
+              c.phase[0] = pair_phase[2 * r];
+              c.phase[1] = pair_phase[2 * r + 1];
+              finish_constraint(c, state, held);
+              ++n_closed_pairs;
             }
         }
     }
 
     void
-    ContactSurfaces::slave_forces(const double *u,
-                                  double       *f,
-                                  const bool    with_energy)
+    ContactSurfaces::collect_slave_constraints(const StepState &state)
     {
+      const double *u        = state.displacement->begin();
+      const double *v        = state.velocity->begin();
+      const double  dt       = state.time_step;
+      const auto    position = [u](const unsigned int dof, const double X) {
+        return X + u[dof];
+      };
+      // A slave is computed by the process that owns it.
+      const std::size_t n_owned = state.displacement->locally_owned_size();
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
-          Slave &v = slaves[s];
-          if (v.pair != invalid && !(pair_flags[v.pair] & released_flag))
-            continue;
+          Slave &sl = slaves[s];
+          if ((sl.pair != invalid && !(pair_flags[sl.pair] & released_flag)) ||
+              sl.dofs[0] >= n_owned)
+            {
+              sl.master = invalid;
+              continue;
+            }
+          if (sl.twin < s && slaves[sl.twin].master != invalid)
+            {
+              sl.master = invalid;
+              continue; // in contact through its twin
+            }
           ++n_active_slaves;
-          const double xs = v.X[0] + u[v.dofs[0]], ys = v.X[1] + u[v.dofs[1]];
-          // Outward normal of the slave's own surface (unnormalized).
-          const Segment &own = segments[v.segment];
+          const double xs = position(sl.dofs[0], sl.X[0]);
+          const double ys = position(sl.dofs[1], sl.X[1]);
+          // Outward normal of the slave's own side (unnormalized).
+          const Segment &own = segments[sl.segment];
           const double   onx =
-            (own.X[3] + u[own.dofs[3]]) - (own.X[1] + u[own.dofs[1]]);
-          const double ony =
-            -((own.X[2] + u[own.dofs[2]]) - (own.X[0] + u[own.dofs[0]]));
+            position(own.dofs[3], own.X[3]) - position(own.dofs[1], own.X[1]);
+          const double ony = -(position(own.dofs[2], own.X[2]) -
+                               position(own.dofs[0], own.X[0]));
 
           // The closest facing segment (distance to its closest point); the
-          // slave penetrates when it lies behind that segment, within its
-          // ends. Judging penetration against the closest surface point,
-          // not against every segment the slave is behind, keeps a node
-          // near a corner or a crack junction from "finding" a segment
-          // several micrometres behind it whose line it has crossed far
-          // from the material.
+          // slave is in contact when it lies behind that segment, within its
+          // ends. Judging against the closest surface point, not against
+          // every segment the slave is behind, keeps a node near a corner or
+          // a crack junction from being caught by a segment whose line it
+          // crossed far from the material.
           unsigned int best = invalid;
-          double best_gap = 0, best_xi = 0, best_shift = 0, bx1 = 0, by1 = 0,
-                 bex = 0, bey = 0,
+          double best_gap = 0, best_xi = 0, bx1 = 0, by1 = 0, bex = 0, bey = 0,
                  best_distance = std::numeric_limits<double>::max();
           for (const Candidate &c : candidates[s])
             {
               const Segment &m  = segments[c.segment];
-              const double   x1 = m.X[0] + u[m.dofs[0]] + c.shift;
-              const double   y1 = m.X[1] + u[m.dofs[1]];
-              const double   ex = m.X[2] + u[m.dofs[2]] + c.shift - x1;
-              const double   ey = m.X[3] + u[m.dofs[3]] - y1;
-              // Outward normal of the segment: right normal of e.
+              const double   x1 = position(m.dofs[0], m.X[0]) + c.shift;
+              const double   y1 = position(m.dofs[1], m.X[1]);
+              const double   ex = position(m.dofs[2], m.X[2]) + c.shift - x1;
+              const double   ey = position(m.dofs[3], m.X[3]) - y1;
               if (onx * ey - ony * ex >= 0.)
-                continue; // not facing the slave's surface
+                continue; // not facing the slave's side
               const double l2 = ex * ex + ey * ey;
               const double rx = xs - x1, ry = ys - y1;
               const double xi = (rx * ex + ry * ey) / l2;
               const double xc = std::min(1., std::max(0., xi));
               const double dx = rx - xc * ex, dy = ry - xc * ey;
-              const double gap = (rx * ey - ry * ex) / std::sqrt(l2);
               // distance, and among equally close segments (a shared end)
               // the one the slave projects into
               const double distance =
@@ -597,131 +587,260 @@ namespace pbx
                 {
                   best_distance = distance;
                   best          = c.segment;
-                  best_gap      = gap;
+                  best_gap      = (rx * ey - ry * ex) / std::sqrt(l2);
                   best_xi       = xi;
-                  best_shift    = c.shift;
                   bx1           = x1;
                   by1           = y1;
                   bex           = ex;
                   bey           = ey;
                 }
             }
-          if (best != invalid &&
-              (best_xi < -xi_tolerance || best_xi > 1 + xi_tolerance ||
-               best_gap >= 0. || best_gap < -margin))
-            best = invalid;
+          sl.master = invalid;
+          if (best == invalid || best_xi < -xi_tolerance ||
+              best_xi > 1 + xi_tolerance || best_gap >= 0. ||
+              best_gap < -margin)
+            continue;
 
-          const double W = 0.5 * v.weight;
-          if (best == invalid)
-            {
-              if (v.master != invalid)
-                {
-                  const unsigned int type =
-                    Cohesive::interface_type(v.phase, segments[v.master].phase);
-                  double       tn, tt;
-                  const double work =
-                    W *
-                    laws.law(type).traction_increment(0., 0., v.tau, tn, tt);
-                  if (work > 0.)
-                    {
-                      book(type, work);
-                      add_heat(v.dofs[0], work);
-                    }
-                  v.master = invalid;
-                }
-              v.tau         = 0;
-              v.offset      = 0;
-              v.penetration = 0;
-              continue;
-            }
+          // The same gap at the start of the step.
+          const Segment &m   = segments[best];
+          const double   xi  = std::min(1., std::max(0., best_xi));
+          const double   o1x = bx1 - dt * v[m.dofs[0]];
+          const double   o1y = by1 - dt * v[m.dofs[1]];
+          const double   oex = bex - dt * (v[m.dofs[2]] - v[m.dofs[0]]);
+          const double   oey = bey - dt * (v[m.dofs[3]] - v[m.dofs[1]]);
+          const double   orx = xs - dt * v[sl.dofs[0]] - o1x;
+          const double   ory = ys - dt * v[sl.dofs[1]] - o1y;
+          const double   gap_old =
+            (orx * oey - ory * oex) / std::sqrt(oex * oex + oey * oey);
+          const double held = std::min(0., gap_old);
+          if (best_gap >= held)
+            continue;
 
-          const double l  = std::sqrt(bex * bex + bey * bey);
-          const double tx = bex / l, ty = bey / l;
-          // Tangential slip of the slave relative to the material point it
-          // touched in the last step, both in the current configuration.
-          double slip = 0;
-          if (v.master != invalid)
+          Constraint   c;
+          const double l          = std::sqrt(bex * bex + bey * bey);
+          c.tx                    = bex / l;
+          c.ty                    = bey / l;
+          c.nx                    = c.ty; // outward normal of the segment
+          c.ny                    = -c.tx;
+          c.n_nodes               = 3;
+          c.dofs[0][0]            = sl.dofs[0];
+          c.dofs[0][1]            = sl.dofs[1];
+          c.dofs[1][0]            = m.dofs[0];
+          c.dofs[1][1]            = m.dofs[1];
+          c.dofs[2][0]            = m.dofs[2];
+          c.dofs[2][1]            = m.dofs[3];
+          const double weights[3] = {1., -(1 - xi), -xi};
+          for (unsigned int i = 0; i < 3; ++i)
             {
-              const Segment &o  = segments[v.master];
-              const double   cx = (1 - v.xi) * (o.X[0] + u[o.dofs[0]]) +
-                                v.xi * (o.X[2] + u[o.dofs[2]]) + v.shift;
-              const double cy = (1 - v.xi) * (o.X[1] + u[o.dofs[1]]) +
-                                v.xi * (o.X[3] + u[o.dofs[3]]);
-              slip = (bx1 + best_xi * bex - cx) * tx +
-                     (by1 + best_xi * bey - cy) * ty;
+              c.cn[i]    = weights[i];
+              c.ct[i]    = weights[i];
+              c.side[i]  = i > 0;
+              c.share[i] = std::abs(weights[i]);
             }
-          // A slave that enters contact already behind the segment (its
-          // node pair slid with the faces only approximately in contact, or
-          // it comes from a far side), or that passes a kink of the master
-          // surface onto a segment it is deeper behind, would be pushed out
-          // with penalty energy made from nothing. The resisted penetration
-          // g - offset therefore starts where it was (zero on first
-          // contact, the last one on a change of segment); the offset
-          // shrinks as the slave comes out, so the stored energy
-          // 0.5 k (g - offset)^2 never jumps.
-          if (v.master == invalid)
-            v.offset = best_gap;
-          else if (best != v.master)
-            v.offset = std::min(0., best_gap - v.penetration);
-          v.offset                = std::min(0., std::max(v.offset, best_gap));
-          const double g          = best_gap - v.offset;
-          v.penetration           = g;
-          const double       xi   = std::min(1., std::max(0., best_xi));
-          const Segment     &m    = segments[best];
-          const unsigned int type = Cohesive::interface_type(v.phase, m.phase);
-          const FrictionLaw &law  = laws.law(type);
-          double             tn, tt;
-          const double       work =
-            W * law.traction_increment(g, -slip, v.tau, tn, tt);
-          v.master = best;
-          v.xi     = best_xi;
-          v.shift  = best_shift;
+          c.gap      = best_gap;
+          c.type     = Cohesive::interface_type(sl.phase, m.phase);
+          c.mu       = laws.friction_coefficient(c.type);
+          c.phase[0] = sl.phase;
+          c.phase[1] = m.phase;
+          finish_constraint(c, state, held);
+          sl.master = best;
           ++n_closed_slaves;
-          max_penetration = std::max(max_penetration, -best_gap);
-
-          // n = -n_out = (-t_y, t_x): from the slave towards the segment's
-          // material, the minus-to-plus direction of the pair convention.
-          const double nx = -ty, ny = tx;
-          const double fx = W * (tn * nx + tt * tx);
-          const double fy = W * (tn * ny + tt * ty);
-          f[v.dofs[0]] += fx;
-          f[v.dofs[1]] += fy;
-          f[m.dofs[0]] -= (1 - xi) * fx;
-          f[m.dofs[1]] -= (1 - xi) * fy;
-          f[m.dofs[2]] -= xi * fx;
-          f[m.dofs[3]] -= xi * fy;
-          if (with_energy)
-            stored += W * law.stored_energy(g, v.tau);
-          if (work > 0.)
-            {
-              book(type, work);
-              double h_slave, h_master;
-              partition.split(work, v.phase, m.phase, h_slave, h_master);
-              add_heat(v.dofs[0], h_slave);
-              add_heat(m.dofs[0], (1 - xi) * h_master);
-              add_heat(m.dofs[2], xi * h_master);
-            }
         }
     }
 
+    // ---------------------------------------------------------------------
+    // The corrector
+    // ---------------------------------------------------------------------
+
     void
-    ContactSurfaces::add_forces(const double *u,
-                                double       *f,
-                                const bool    with_energy)
+    ContactSurfaces::exchange_failures(const MPI_Comm comm)
     {
-      friction       = FrictionLedger();
-      stored         = 0;
+      std::vector<std::uint64_t> keys;
+      if (mesh.face_key != nullptr)
+        for (const unsigned int entry : pending)
+          if (entry / 2 < mesh.n_faces)
+            keys.push_back(2 * mesh.face_key[entry / 2] + entry % 2);
+      if (dealii::Utilities::MPI::sum(static_cast<unsigned int>(keys.size()),
+                                      comm) == 0)
+        return;
+      const auto         all = dealii::Utilities::MPI::all_gather(comm, keys);
+      const unsigned int me  = dealii::Utilities::MPI::this_mpi_process(comm);
+      for (unsigned int p = 0; p < all.size(); ++p)
+        if (p != me)
+          for (const std::uint64_t key : all[p])
+            {
+              const auto it = ghost_of_key.find(key / 2);
+              if (it != ghost_of_key.end())
+                pending.push_back(2 * (mesh.n_faces + it->second) + key % 2);
+            }
+    }
+
+    void
+    ContactSurfaces::apply_impulses(const StepState &state, Vector &scratch)
+    {
+      scratch.compress(dealii::VectorOperation::add);
+      double           *u       = state.displacement->begin();
+      double           *v       = state.velocity->begin();
+      const double     *minv    = state.inverse_mass->begin();
+      const double      dt      = state.time_step;
+      const std::size_t n_owned = scratch.locally_owned_size();
+      const auto        apply   = [&](const std::size_t i) {
+        const double impulse = scratch.local_element(i);
+        if (impulse == 0.)
+          return;
+        if (minv[i] == 0.) // a prescribed component: the support takes it
+          ledger.boundary_impulses.emplace_back(i, impulse);
+        const double dv = impulse * minv[i];
+        v[i] += dv;
+        u[i] += dt * dv;
+        scratch.local_element(i) = 0;
+      };
+      for (const unsigned int d : touched)
+        if (d < n_owned)
+          apply(d);
+      // Owned entries that other processes hold as ghosts may have received
+      // impulses from their constraints.
+      for (const auto &range : scratch.get_partitioner()->import_indices())
+        for (std::size_t i = range.first; i < range.second; ++i)
+          apply(i);
+      state.velocity->update_ghost_values();
+    }
+
+    void
+    ContactSurfaces::correct(const StepState &state, Vector &scratch)
+    {
+      ledger = StepLedger();
+      constraints.clear();
+      touched.clear();
       n_closed_pairs = n_active_slaves = n_closed_slaves = 0;
       max_penetration                                    = 0;
       if (heat_wanted)
         node_heat.clear();
-      if (!active())
+
+      const MPI_Comm comm = scratch.get_mpi_communicator();
+      if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+        exchange_failures(comm);
+      state.velocity->update_ghost_values();
+      state.force->update_ghost_values();
+      if (active())
+        {
+          const double *u = state.displacement->begin();
+          register_pending(u);
+          if (max_motion(u) > 0.5 * margin)
+            rebuild_search(u);
+          collect_pair_constraints(state);
+          collect_slave_constraints(state);
+        }
+      state.force->zero_out_ghost_values();
+      if (dealii::Utilities::MPI::sum(static_cast<unsigned int>(
+                                        constraints.size()),
+                                      comm) == 0)
         return;
-      register_pending(u);
-      if (max_motion(u) > 0.5 * margin)
-        rebuild_search(u);
-      pair_forces(u, f, with_energy);
-      slave_forces(u, f, with_energy);
+
+      // Diagonals: S = sum over the constraints at a dof of |B| (normal and
+      // tangential), summed over the processes that see the dof.
+      for (const Constraint &c : constraints)
+        for (unsigned int i = 0; i < c.n_nodes; ++i)
+          {
+            scratch.local_element(c.dofs[i][0]) +=
+              std::abs(c.cn[i] * c.nx) + std::abs(c.ct[i] * c.tx);
+            scratch.local_element(c.dofs[i][1]) +=
+              std::abs(c.cn[i] * c.ny) + std::abs(c.ct[i] * c.ty);
+          }
+      scratch.compress(dealii::VectorOperation::add);
+      scratch.update_ghost_values();
+      const double *minv = state.inverse_mass->begin();
+      for (Constraint &c : constraints)
+        {
+          c.diagonal_n = c.diagonal_t = 0;
+          for (unsigned int i = 0; i < c.n_nodes; ++i)
+            {
+              const unsigned int dx = c.dofs[i][0], dy = c.dofs[i][1];
+              const double       sx = scratch.local_element(dx) * minv[dx];
+              const double       sy = scratch.local_element(dy) * minv[dy];
+              c.diagonal_n +=
+                std::abs(c.cn[i] * c.nx) * sx + std::abs(c.cn[i] * c.ny) * sy;
+              c.diagonal_t +=
+                std::abs(c.ct[i] * c.tx) * sx + std::abs(c.ct[i] * c.ty) * sy;
+            }
+        }
+      scratch.zero_out_ghost_values();
+      for (const unsigned int d : touched)
+        if (d < scratch.locally_owned_size())
+          scratch.local_element(d) = 0;
+      for (const auto &range : scratch.get_partitioner()->import_indices())
+        for (std::size_t i = range.first; i < range.second; ++i)
+          scratch.local_element(i) = 0;
+
+      // Projected Jacobi sweeps: J_n >= 0 towards B.v >= required, then
+      // Coulomb |J_t| <= mu J_n against the tangential velocity.
+      const double *v = state.velocity->begin();
+      for (unsigned int sweep = 0; sweep < laws.sweeps; ++sweep)
+        {
+          for (Constraint &c : constraints)
+            {
+              double wn = 0, wt = 0;
+              for (unsigned int i = 0; i < c.n_nodes; ++i)
+                {
+                  const double vx = v[c.dofs[i][0]], vy = v[c.dofs[i][1]];
+                  wn += c.cn[i] * (c.nx * vx + c.ny * vy);
+                  wt += c.ct[i] * (c.tx * vx + c.ty * vy);
+                }
+              double djn = 0, djt = 0;
+              if (c.diagonal_n > 0)
+                {
+                  djn = std::max(-c.jn, (c.required - wn) / c.diagonal_n);
+                  c.jn += djn;
+                }
+              if (c.diagonal_t > 0)
+                {
+                  const double limit = c.mu * c.jn;
+                  const double jt =
+                    std::min(limit, std::max(-limit, c.jt - wt / c.diagonal_t));
+                  djt  = jt - c.jt;
+                  c.jt = jt;
+                }
+              for (unsigned int i = 0; i < c.n_nodes; ++i)
+                {
+                  scratch.local_element(c.dofs[i][0]) +=
+                    c.cn[i] * djn * c.nx + c.ct[i] * djt * c.tx;
+                  scratch.local_element(c.dofs[i][1]) +=
+                    c.cn[i] * djn * c.ny + c.ct[i] * djt * c.ty;
+                }
+            }
+          apply_impulses(state, scratch);
+        }
+      state.displacement->update_ghost_values();
+
+      // Work of the impulses, J.(v^{n+1/2,+} + v^{n-1/2,+})/2: friction
+      // heat from the tangential part, the normal loss from the rest.
+      const double dt = state.time_step;
+      for (const Constraint &c : constraints)
+        {
+          double wn = 0, wt = 0;
+          for (unsigned int i = 0; i < c.n_nodes; ++i)
+            {
+              const double vx = v[c.dofs[i][0]], vy = v[c.dofs[i][1]];
+              wn += c.cn[i] * (c.nx * vx + c.ny * vy);
+              wt += c.ct[i] * (c.tx * vx + c.ty * vy);
+            }
+          ledger.normal_loss -= 0.5 * c.jn * (wn + c.wn_old);
+          const double heat      = -0.5 * c.jt * (wt + c.wt_old);
+          const double gap_after = c.gap + dt * (wn - c.wn_before);
+          max_penetration        = std::max(max_penetration, -gap_after);
+
+          if (heat == 0.)
+            continue;
+          ledger.friction.add(c.type, heat);
+          if (heat_wanted)
+            {
+              double h[2];
+              partition.split(heat, c.phase[0], c.phase[1], h[0], h[1]);
+              for (unsigned int i = 0; i < c.n_nodes; ++i)
+                if (c.share[i] > 0)
+                  add_heat(c.dofs[i][0], c.share[i] * h[c.side[i]]);
+            }
+        }
     }
 
     ContactSurfaces::Statistics
@@ -757,16 +876,6 @@ namespace pbx
       const auto it = face_index.find(face);
       return it == face_index.end() ? invalid :
                                       pair_segment_base[it->second] + side;
-    }
-
-    const FrictionState &
-    ContactSurfaces::pair_state(const unsigned int face,
-                                const unsigned int pair) const
-    {
-      const auto it = face_index.find(face);
-      AssertThrow(it != face_index.end(),
-                  dealii::ExcMessage("Contact: face not registered."));
-      return pair_states[2 * it->second + pair];
     }
 
     bool

@@ -253,7 +253,7 @@ namespace pbx
       std::vector<dealii::DoFHandler<2>::active_cell_iterator> by_index(
         tria.n_active_cells());
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
+        if (!cell->is_artificial())
           by_index[cell->active_cell_index()] = cell;
       const unsigned int n_cells = flat_mesh.n_cells;
       cell_dofs_T.resize(3 * n_cells);
@@ -328,6 +328,24 @@ namespace pbx
           for (unsigned int side = 0; side < 2; ++side)
             node_to_vertex[flat_mesh.face_dofs[8 * k + 4 * pair + 2 * side]] =
               face_dofs_T[2 * k + pair];
+      // Nodes of ghost cells (contact heat at a segment of the ghost layer),
+      // where their vertex is one this process holds.
+      for (unsigned int g = 0; g < flat_mesh.n_ghost_cells; ++g)
+        {
+          const auto &cell = by_index[flat_mesh.ghost_cell_active_index[g]];
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              const unsigned int node =
+                flat_mesh.ghost_cell_dofs[6 * g + 2 * a];
+              const auto vertex = resolved(cell->vertex_dof_index(a, 0));
+              if (node_to_vertex[node] ==
+                    dealii::numbers::invalid_unsigned_int &&
+                  partitioner->in_local_range(vertex) +
+                      partitioner->is_ghost_entry(vertex) >
+                    0)
+                node_to_vertex[node] = partitioner->global_to_local(vertex);
+            }
+        }
 
       // Lumped capacities C_i and the conduction limit: with
       // D_i = sum_e sum_{j != i} |K^e_ij|, the update stays a convex

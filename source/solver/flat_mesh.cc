@@ -125,6 +125,75 @@ namespace pbx
       const double tolerance =
         1e-6 *
         std::sqrt(cell_area.empty() ? side_length * side_length : cell_area[0]);
+      // A face from its minus cell: node pair a then b, (minus, plus) each.
+      struct FaceArrays
+      {
+        std::vector<unsigned int>  *dofs;
+        std::vector<double>        *tangent, *weight, *vertices;
+        std::vector<unsigned char> *type;
+        std::vector<std::uint64_t> *key;
+      };
+      const FaceArrays own         = {&face_dofs,
+                                      &face_tangent,
+                                      &face_weight,
+                                      &face_vertices,
+                                      &face_type,
+                                      &face_key};
+      const FaceArrays ghost       = {&ghost_face_dofs,
+                                      &ghost_face_tangent,
+                                      &ghost_face_weight,
+                                      &ghost_face_vertices,
+                                      &ghost_face_type,
+                                      &ghost_face_key};
+      const auto       append_face = [&](const CellIterator &cell,
+                                   const unsigned int  f,
+                                   const CellIterator &neighbor,
+                                   const FaceArrays   &out) {
+        const auto       mdofs = node_dofs(cell, *partitioner, scratch);
+        const auto       ndofs = node_dofs(neighbor, *partitioner, scratch);
+        dealii::Point<2> Xa    = cell->face(f)->vertex(0),
+                         Xb    = cell->face(f)->vertex(1);
+        // Orient so that perp(X_b - X_a) points out of the minus cell.
+        const dealii::Tensor<1, 2> outward =
+          cell->face(f)->center() - cell->center();
+        if (-(Xb[1] - Xa[1]) * outward[0] + (Xb[0] - Xa[0]) * outward[1] < 0)
+          std::swap(Xa, Xb);
+        for (const dealii::Point<2> &X : {Xa, Xb})
+          {
+            const unsigned int vm =
+              matching_vertex(cell, X, side_length, tolerance);
+            const unsigned int vp =
+              matching_vertex(neighbor, X, side_length, tolerance);
+            out.dofs->insert(out.dofs->end(),
+                             {mdofs[2 * vm],
+                              mdofs[2 * vm + 1],
+                              ndofs[2 * vp],
+                              ndofs[2 * vp + 1]});
+            out.vertices->insert(out.vertices->end(), {X[0], X[1]});
+          }
+        out.tangent->insert(out.tangent->end(), {Xb[0] - Xa[0], Xb[1] - Xa[1]});
+        out.weight->push_back(0.5 * Xa.distance(Xb));
+        out.type->push_back(Cohesive::interface_type(cell->material_id(),
+                                                     neighbor->material_id()));
+        out.key->push_back(3 * std::uint64_t(cell->global_active_cell_index()) +
+                           f);
+      };
+      const auto neighbor_of = [](const CellIterator &cell,
+                                  const unsigned int  f,
+                                  CellIterator       &neighbor,
+                                  bool               &is_periodic) {
+        is_periodic = false;
+        if (!cell->at_boundary(f))
+          neighbor = cell->neighbor(f);
+        else if (cell->has_periodic_neighbor(f))
+          {
+            neighbor    = cell->periodic_neighbor(f);
+            is_periodic = true;
+          }
+        else
+          return false;
+        return true;
+      };
       for (unsigned int c = 0; c < n_cells; ++c)
         {
           const auto &cell = owned[c];
@@ -132,14 +201,7 @@ namespace pbx
             {
               CellIterator neighbor;
               bool         is_periodic = false;
-              if (!cell->at_boundary(f))
-                neighbor = cell->neighbor(f);
-              else if (cell->has_periodic_neighbor(f))
-                {
-                  neighbor    = cell->periodic_neighbor(f);
-                  is_periodic = true;
-                }
-              else
+              if (!neighbor_of(cell, f, neighbor, is_periodic))
                 {
                   // Loaded boundaries.
                   const auto id = cell->face(f)->boundary_id();
@@ -169,35 +231,7 @@ namespace pbx
                 }
               if (!(cell->id() < neighbor->id()))
                 continue;
-
-              const auto ndofs    = node_dofs(neighbor, *partitioner, scratch);
-              dealii::Point<2> Xa = cell->face(f)->vertex(0),
-                               Xb = cell->face(f)->vertex(1);
-              // Orient so that perp(X_b - X_a) points out of the minus cell.
-              const dealii::Tensor<1, 2> outward =
-                cell->face(f)->center() - cell->center();
-              if (-(Xb[1] - Xa[1]) * outward[0] + (Xb[0] - Xa[0]) * outward[1] <
-                  0)
-                std::swap(Xa, Xb);
-              for (const dealii::Point<2> &X : {Xa, Xb})
-                {
-                  const unsigned int vm =
-                    matching_vertex(cell, X, side_length, tolerance);
-                  const unsigned int vp =
-                    matching_vertex(neighbor, X, side_length, tolerance);
-                  face_dofs.push_back(cell_dofs[6 * c + 2 * vm]);
-                  face_dofs.push_back(cell_dofs[6 * c + 2 * vm + 1]);
-                  face_dofs.push_back(ndofs[2 * vp]);
-                  face_dofs.push_back(ndofs[2 * vp + 1]);
-                  face_vertices.push_back(X[0]);
-                  face_vertices.push_back(X[1]);
-                }
-              face_tangent.push_back(Xb[0] - Xa[0]);
-              face_tangent.push_back(Xb[1] - Xa[1]);
-              face_weight.push_back(0.5 * Xa.distance(Xb));
-              face_type.push_back(
-                Cohesive::interface_type(cell->material_id(),
-                                         neighbor->material_id()));
+              append_face(cell, f, neighbor, own);
               face_cells.push_back(c);
               const auto it = flat_index.find(neighbor->id());
               face_cells.push_back(neighbor->is_locally_owned() &&
@@ -208,6 +242,39 @@ namespace pbx
               ++n_faces;
             }
         }
+
+      // The ghost layer: its cells, and the faces of it that another process
+      // computes (the minus side, the one with the smaller CellId, is not
+      // owned here), between two cells this process can see.
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_ghost())
+            continue;
+          const auto dofs = node_dofs(cell, *partitioner, scratch);
+          ghost_cell_dofs.insert(ghost_cell_dofs.end(),
+                                 dofs.begin(),
+                                 dofs.end());
+          for (const unsigned int v : {0u, 1u, 2u})
+            ghost_cell_vertices.insert(ghost_cell_vertices.end(),
+                                       {cell->vertex(v)[0],
+                                        cell->vertex(v)[1]});
+          ghost_cell_phase.push_back(cell->material_id() == 0 ? 0 : 1);
+          ghost_cell_active_index.push_back(cell->active_cell_index());
+          ++n_ghost_cells;
+          for (const unsigned int f : cell->face_indices())
+            {
+              CellIterator neighbor;
+              bool         is_periodic;
+              if (!neighbor_of(cell, f, neighbor, is_periodic) ||
+                  neighbor->is_artificial() || !(cell->id() < neighbor->id()))
+                continue;
+              append_face(cell, f, neighbor, ghost);
+              ghost_face_phases.push_back(cell->material_id() == 0 ? 0 : 1);
+              ghost_face_phases.push_back(neighbor->material_id() == 0 ? 0 : 1);
+              ++n_ghost_faces;
+            }
+        }
+
       std::sort(fixed_dofs.begin(), fixed_dofs.end());
       fixed_dofs.erase(std::unique(fixed_dofs.begin(), fixed_dofs.end()),
                        fixed_dofs.end());

@@ -14,8 +14,10 @@
 // stress and, integrated with the trapezoidal rule over the displacement
 // increments, the external work (the loading is displacement-controlled).
 
+#include <pbx/cohesive/face_frame.h>
 #include <pbx/solver/simulation.h>
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -200,7 +202,7 @@ namespace pbx
       phases[1].parse_parameters(prm, "Grain");
       cohesive = std::make_unique<Cohesive::CohesiveLaws>(prm);
       heat_parameters.parse_parameters(prm);
-      contact_laws   = std::make_unique<Contact::ContactLaws>(prm, *cohesive);
+      contact_laws   = std::make_unique<Contact::ContactLaws>(prm);
       microstructure = Microstructure::Factory::create(prm,
                                                        geometry.side_length,
                                                        geometry.element_size);
@@ -324,6 +326,37 @@ namespace pbx
       inverse_mass.resize(mass.locally_owned_size());
       for (unsigned int i = 0; i < inverse_mass.size(); ++i)
         inverse_mass[i] = 1. / mass.local_element(i);
+      if (contact)
+        {
+          // The corrector sees prescribed components as infinitely heavy.
+          contact_inverse_mass.reinit(mesh.partitioner);
+          for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+            contact_inverse_mass.local_element(i) = inverse_mass[i];
+          for (const auto *dofs : {&mesh.fixed_dofs, &mesh.top_dofs})
+            for (const unsigned int i : *dofs)
+              contact_inverse_mass.local_element(i) = 0;
+          contact_inverse_mass.update_ghost_values();
+          contact_scratch.reinit(mesh.partitioner);
+          for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+            top_slot[mesh.top_dofs[k]] = k;
+        }
+      support_impulses.fill({0., 0.});
+      // Free y components of owned nodes, for the support planes.
+      {
+        std::vector<bool> prescribed(inverse_mass.size(), false);
+        for (const auto *dofs : {&mesh.fixed_dofs, &mesh.top_dofs})
+          for (const unsigned int i : *dofs)
+            prescribed[i] = true;
+        support_nodes.clear();
+        for (unsigned int c = 0; c < mesh.n_cells; ++c)
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              const unsigned int i = mesh.cell_dofs[6 * c + 2 * a + 1];
+              if (i < prescribed.size() && !prescribed[i])
+                support_nodes
+                  .emplace_back(i, mesh.cell_vertices[6 * c + 2 * a + 1]);
+            }
+      }
 
       F.assign(4 * mesh.n_cells, 0);
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
@@ -382,7 +415,12 @@ namespace pbx
             phases[p].law->dilatational_modulus() - 2 * stiffness[p].mu;
           stiffness[p].density = phases[p].density;
         }
-      stable_step = estimate_stable_time_step(mesh, mass, stiffness, *cohesive);
+      std::vector<double> cell_omega2;
+      stable_step = estimate_stable_time_step(mesh,
+                                              mass,
+                                              stiffness,
+                                              *cohesive,
+                                              &cell_omega2);
       if (requested_time_step == "auto")
         {
           // The largest step below the safety factor times the stable step
@@ -402,10 +440,18 @@ namespace pbx
             << " s or 'auto'.";
           AssertThrow(dt <= stable_step.combined, dealii::ExcMessage(s.str()));
         }
+      // The deformation may shorten the step (StepSizeControl); a given
+      // step counts as that fraction of the stable one.
+      step_control.initialize(mesh,
+                              stable_step,
+                              cell_omega2,
+                              dt,
+                              dt / stable_step.combined);
+      smallest_dt = dt;
 
       // Initial forces (zero at rest, but computed for consistency).
       displacement.update_ghost_values();
-      compute_forces<true>();
+      compute_forces<true>(dt);
       print_setup_report();
     }
 
@@ -415,7 +461,7 @@ namespace pbx
 
     template <bool with_energy>
     void
-    Simulation::compute_forces()
+    Simulation::compute_forces(const double step)
     {
       const auto    start = std::chrono::steady_clock::now();
       const double *u     = displacement.begin();
@@ -424,8 +470,12 @@ namespace pbx
 
       // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle.
       std::swap(F, F_old);
+      // With it the largest bulk eigenvalue of the deformed cells, for the
+      // step control (theory.md).
       constexpr unsigned int numbers_invalid = ~0u;
       unsigned int           inverted_cell   = numbers_invalid;
+      double                 omega2          = 0;
+      worst_cell                             = numbers_invalid;
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
         {
           const unsigned int *d  = &mesh.cell_dofs[6 * c];
@@ -438,12 +488,33 @@ namespace pbx
           if (!(Fc[0] * Fc[3] - Fc[1] * Fc[2] > 0) &&
               inverted_cell == numbers_invalid)
             inverted_cell = c;
+          const double w2 = step_control.omega2(c, Fc);
+          if (w2 > omega2)
+            {
+              omega2     = w2;
+              worst_cell = c;
+            }
         }
 
       // An inverted cell (det F <= 0, or not finite) ends the run on every
-      // process, with where and when.
-      if (dealii::Utilities::MPI::max(int(inverted_cell != numbers_invalid),
-                                      comm))
+      // process, with where and when. One reduction per step, which also
+      // tells every process whether any has contact to correct from the next
+      // step on and gives the largest eigenvalue.
+      const std::array<double, 2> local = {
+        {double(int(inverted_cell != numbers_invalid) |
+                (contact && contact->active() ? 2 : 0)),
+         omega2}};
+      std::array<double, 2> global;
+      dealii::Utilities::MPI::max(dealii::ArrayView<const double>(local.data(),
+                                                                  2),
+                                  comm,
+                                  dealii::ArrayView<double>(global.data(), 2));
+      const int flags = static_cast<int>(global[0]);
+      contact_active  = flags & 2;
+      bulk_omega2     = global[1];
+      if (omega2 < bulk_omega2)
+        worst_cell = numbers_invalid; // another process has it
+      if (flags & 1)
         report_inverted_cell(inverted_cell);
 
       // Stress by each phase's law, on its contiguous batch of cells.
@@ -464,7 +535,7 @@ namespace pbx
           batch.P             = &P[4 * begin];
           batch.stored_energy = &stored_energy[begin];
           batch.dissipation   = &dissipation[begin];
-          phases[p].law->update(dt, batch);
+          phases[p].law->update(step, batch);
           if (phases[p].law->n_history_values() > 0)
             for (unsigned int c = begin; c < end; ++c)
               {
@@ -493,66 +564,47 @@ namespace pbx
       const auto cells_done = std::chrono::steady_clock::now();
       cell_seconds += std::chrono::duration<double>(cells_done - start).count();
 
-      // Cohesive faces: two node pairs each, Lobatto weight w = |face|/2.
-      // The tangent t follows the current mid-surface of the face, the normal
-      // n = (-t_y, t_x) points from the minus to the plus side, and the
-      // separation is Delta = u+ - u- (the two nodes coincide in the
-      // reference configuration, periodic pairs included).
-      double recoverable = 0;
+      // Cohesive faces: two node pairs each, Lobatto weight w = |face|/2, in
+      // the current frame of the face (Cohesive::FaceFrame): the tangent t
+      // follows the mid-surface, n = (-t_y, t_x) points from the minus to
+      // the plus side, and the separation is Delta = u+ - u- (the two nodes
+      // coincide in the reference configuration, periodic pairs included).
+      // The forces are the gradient of the face's energy, the turn of the
+      // frame (the moment) included.
+      double recoverable = 0, released = 0;
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
         {
           double *state = &lambda_max[2 * k];
-          if (state[0] >= 1. && state[1] >= 1.)
-            continue; // failed: transmits nothing (no contact yet)
-          const unsigned int *d = &mesh.face_dofs[8 * k];
-          // current mid-surface tangent: X_b - X_a + mean(u_b) - mean(u_a)
-          double tx = mesh.face_tangent[2 * k] +
-                      0.5 * (u[d[4]] + u[d[6]] - u[d[0]] - u[d[2]]);
-          double ty = mesh.face_tangent[2 * k + 1] +
-                      0.5 * (u[d[5]] + u[d[7]] - u[d[1]] - u[d[3]]);
-          const double inv_length = 1. / std::sqrt(tx * tx + ty * ty);
-          tx *= inv_length;
-          ty *= inv_length;
-          const double                 nx = -ty, ny = tx;
+          if (Cohesive::BilinearLaw::failed(state[0]) &&
+              Cohesive::BilinearLaw::failed(state[1]))
+            continue; // failed: contact's business
+          const unsigned int          *d = &mesh.face_dofs[8 * k];
+          const Cohesive::FaceFrame    frame(u, d, &mesh.face_tangent[2 * k]);
           const Cohesive::BilinearLaw &law = cohesive->law(mesh.face_type[k]);
           const double                 w   = mesh.face_weight[k];
+          double                       moment = 0;
           for (unsigned int pair = 0; pair < 2; ++pair)
             {
-              const unsigned int *e   = d + 4 * pair;
-              const double        jx  = u[e[2]] - u[e[0]];
-              const double        jy  = u[e[3]] - u[e[1]];
-              const double        dn  = jx * nx + jy * ny; // [u].n
-              const double        dt_ = jx * tx + jy * ty; // [u].t
-              double              tn, tt;
-              const double        old_state = state[pair];
+              double dn, dt_, tn, tt;
+              frame.separation(u, d, pair, dn, dt_);
+              const double old_state = state[pair];
               law.traction(dn, dt_, state[pair], tn, tt);
-              if (contact && old_state < 1. && state[pair] >= 1.)
-                contact->register_failed_pair(k, pair); // hand over
-              const double fx = w * (tn * nx + tt * tx);
-              const double fy = w * (tn * ny + tt * ty);
-              f[e[0]] += fx;
-              f[e[1]] += fy;
-              f[e[2]] -= fx;
-              f[e[3]] -= fy;
+              if (!Cohesive::BilinearLaw::failed(old_state) &&
+                  Cohesive::BilinearLaw::failed(state[pair]))
+                {
+                  // The compression penalty goes with the failure: contact
+                  // holds the pair without storing energy.
+                  released += w * law.compression_energy(dn);
+                  if (contact)
+                    contact->register_failed_pair(k, pair); // hand over
+                }
+              moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt_);
               if (with_energy)
                 recoverable += 0.5 * w * (tn * dn + tt * dt_);
             }
+          frame.add_moment(f, d, moment);
         }
-      // Contact and friction on failed faces and free surfaces; frictional
-      // heat to the temperature field (already split by eq. 17).
-      if (contact && contact->active())
-        {
-          contact->add_forces(u, f, with_energy);
-          max_penetration_local =
-            std::max(max_penetration_local, contact->last_max_penetration());
-          for (unsigned int t = 0; t < 3; ++t)
-            friction_local[t] += contact->step_friction().work[t];
-          if (with_energy)
-            recoverable += contact->stored_energy();
-          if (heat)
-            for (const auto &h : contact->heat())
-              heat->add_node_heat(h.dof, h.heat);
-        }
+      contact_loss_local += released;
       if (with_energy)
         cohesive_recoverable_local = recoverable;
       face_seconds += std::chrono::duration<double>(
@@ -562,23 +614,27 @@ namespace pbx
     }
 
     template void
-    Simulation::compute_forces<true>();
+    Simulation::compute_forces<true>(const double);
     template void
-    Simulation::compute_forces<false>();
+    Simulation::compute_forces<false>(const double);
 
     // ---------------------------------------------------------------------
     // The central-difference step
     // ---------------------------------------------------------------------
 
     void
-    Simulation::make_one_step(const bool with_energy)
+    Simulation::make_one_step(const bool with_energy, const double stop_time)
     {
       const auto        step_start = std::chrono::steady_clock::now();
       const std::size_t n_owned    = inverse_mass.size();
       double           *u          = displacement.begin();
       double           *v          = velocity.begin();
       const double     *f          = force.begin();
-      const double      t_new      = current_time + dt;
+      // The step: dt, or what is left before the stop time.
+      const double remaining = stop_time - current_time;
+      const double dt =
+        remaining < this->dt * (1 + 1e-9) ? remaining : this->dt;
+      const double t_new = current_time + dt;
 
       // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
       const double half_dt = 0.5 * dt;
@@ -597,13 +653,54 @@ namespace pbx
           const unsigned int i = mesh.top_dofs[k];
           du_top[k]            = u_top - u[i] + dt * v[i];
           u[i]                 = u_top;
+          v[i]                 = du_top[k] / dt; // the motion of this step
         }
+      double support_impulse =
+        hold_at_supports(dt, loading.displacement(current_time), u_top);
       displacement.update_ghost_values();
 
+      // Contact: correct the predicted motion by impulses so that failed
+      // faces and free surfaces do not interpenetrate (doc/contact.md).
+      if (contact)
+        {
+          const auto contact_start = std::chrono::steady_clock::now();
+          if (contact_active)
+            {
+              Contact::StepState state;
+              state.time_step    = dt;
+              state.displacement = &displacement;
+              state.velocity     = &velocity;
+              state.force        = &force;
+              state.inverse_mass = &contact_inverse_mass;
+              contact->correct(state, contact_scratch);
+              const auto &ledger = contact->step_ledger();
+              // what the contact pushed on the top nodes the impactor
+              // pushes back
+              for (const auto &[i, impulse] : ledger.boundary_impulses)
+                if (top_slot.find(i) != top_slot.end())
+                  support_impulse -= impulse;
+              for (unsigned int t = 0; t < 3; ++t)
+                friction_local[t] += ledger.friction.work[t];
+              contact_loss_local += ledger.normal_loss;
+              max_penetration_local = std::max(max_penetration_local,
+                                               contact->last_max_penetration());
+              if (heat)
+                for (const auto &h : contact->heat())
+                  heat->add_node_heat(h.dof, h.heat);
+              // the corrections must not push nodes through the supports
+              support_impulse +=
+                hold_at_supports(dt, loading.displacement(current_time), u_top);
+              displacement.update_ghost_values();
+            }
+          contact_seconds += std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - contact_start)
+                               .count();
+        }
+
       if (with_energy)
-        compute_forces<true>();
+        compute_forces<true>(dt);
       else
-        compute_forces<false>();
+        compute_forces<false>(dt);
 
       // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
       for (std::size_t i = 0; i < n_owned; ++i)
@@ -618,13 +715,20 @@ namespace pbx
       double       work  = 0;
       for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
         {
-          const unsigned int i        = mesh.top_dofs[k];
-          const double       reaction = mass.local_element(i) * a_top - f[i];
+          const unsigned int i = mesh.top_dofs[k];
+          // m a = f + r
+          const double reaction = mass.local_element(i) * a_top - f[i];
           work += 0.5 * du_top[k] * (top_reaction[k] + reaction);
           top_reaction[k] = reaction;
           v[i]            = v_top;
         }
-      external_work_local += work;
+      // The impulses of the impactor (at its nodes through contact, on
+      // other nodes at its face) do the work J v_top; for the nominal stress
+      // they are averaged over the last steps, since a single step's
+      // impulse over dt is not a force.
+      const double v_plane = (u_top - loading.displacement(current_time)) / dt;
+      external_work_local += work + support_impulse * v_plane;
+      support_impulses[n_steps % support_window] = {support_impulse, dt};
 
       // Thermal step with the heat of the steps since the last one
       // (operator splitting); the cell temperatures feed the WLF shift of the
@@ -633,10 +737,115 @@ namespace pbx
         heat->cell_temperatures(cell_temperature);
       current_time = t_new;
       ++n_steps;
+      adapt_time_step();
       step_seconds += std::chrono::duration<double>(
                         std::chrono::steady_clock::now() - step_start)
                         .count();
     }
+
+    double
+    Simulation::hold_at_supports(const double dt,
+                                 const double u_top_old,
+                                 const double u_top_new)
+    {
+      // The impactor face y = L + u_top(t) and the anvil y = 0 are rigid,
+      // frictionless planes. A free node that the predictor carried through
+      // one of them is stopped there by an impulse on its y component (the
+      // same hold rule as contact: g^{n+1} >= min(0, g^n)). The impactor's
+      // share (returned: its impulse on the specimen, N s/m) is part of its
+      // reaction and work; what the node loses beyond the work of the plane
+      // is booked in contact_loss.
+      const double  L       = geometry.side_length;
+      const double  top_old = L + u_top_old, top_new = L + u_top_new;
+      const double  v_plane = (u_top_new - u_top_old) / dt;
+      double       *u = displacement.begin(), *v = velocity.begin();
+      const double *f           = force.begin();
+      double        impulse_top = 0, loss = 0;
+      for (const auto &[i, Y] : support_nodes)
+        {
+          const double y = Y + u[i], y_old = y - dt * v[i];
+          double       du = 0, plane_velocity = 0;
+          bool         at_top = false;
+          if (top_new - y < std::min(0., top_old - y_old))
+            {
+              du             = (top_new - y) - std::min(0., top_old - y_old);
+              plane_velocity = v_plane;
+              at_top         = true;
+            }
+          else if (y < std::min(0., y_old))
+            du = std::min(0., y_old) - y;
+          else
+            continue;
+          const double v_old = v[i] - dt * f[i] * inverse_mass[i];
+          const double J     = mass.local_element(i) * du / dt;
+          v[i] += du / dt;
+          u[i] += du;
+          // work of J on the node, J (v^{n+1/2,+} + v^{n-1/2,+})/2
+          loss += J * plane_velocity - 0.5 * J * (v[i] + v_old);
+          if (at_top)
+            impulse_top += J;
+        }
+      contact_loss_local += loss;
+      return impulse_top;
+    }
+
+    void
+    Simulation::adapt_time_step()
+    {
+      const double target = step_control.step_for(bulk_omega2);
+      // Steps on the levels dt0 0.95^k, so that a law that caches per-step
+      // coefficients recomputes them seldom: the largest level below the
+      // target, and back up only with 5 % room to spare. Changes of the
+      // bound below 0.1 % are ignored: the bound itself (element
+      // eigenvalue and Gershgorin estimates) is an upper bound with more
+      // slack than that, and a step that follows round-off would be shorter
+      // than dt0 from the first compression on.
+      const double initial = step_control.initial_step();
+      double       level   = initial;
+      while (level > target * (1 + 1e-3) && level > 1e-6 * initial)
+        level *= 0.95;
+      if (level < dt * (1 - 1e-9) || level > dt * (1 + 1e-9))
+        {
+          if (level > dt && level * 1.05 > target)
+            return; // not enough room to grow yet
+          dt          = level;
+          smallest_dt = std::min(smallest_dt, dt);
+          ++n_step_changes;
+        }
+      if (dt < minimum_step_fraction * initial)
+        {
+          // (time, phase, x, y, ratio) of the worst cell
+          std::vector<double> mine(5, std::numeric_limits<double>::quiet_NaN());
+          if (worst_cell != ~0u)
+            {
+              const double worst_ratio =
+                step_control.ratio(worst_cell, &F[4 * worst_cell]);
+              const double *X = &mesh.cell_vertices[6 * worst_cell];
+              mine            = {current_time,
+                                 double(worst_cell >= mesh.phase_begin[1]),
+                                 (X[0] + X[2] + X[4]) / 3,
+                                 (X[1] + X[3] + X[5]) / 3,
+                                 worst_ratio};
+            }
+          for (const auto &row : dealii::Utilities::MPI::all_gather(comm, mine))
+            if (!std::isnan(row[2]))
+              {
+                std::ostringstream message;
+                message << "At t = " << row[0] << " s the "
+                        << (row[1] > 0 ? "grain" : "binder") << " cell at ("
+                        << row[2] * 1e3 << ", " << row[3] * 1e3
+                        << ") mm (reference position) is squeezed to about 1/"
+                        << std::sqrt(row[4])
+                        << " of its height, so that the stable step has "
+                           "fallen below "
+                        << minimum_step_fraction
+                        << " of the initial one: the mesh cannot follow the "
+                           "deformation there. A finer mesh may help.";
+                throw StepFailure(message.str());
+              }
+        }
+    }
+
     void
     Simulation::report_inverted_cell(const unsigned int cell) const
     {

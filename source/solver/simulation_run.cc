@@ -95,7 +95,7 @@ namespace pbx
     Simulation::energies() const
     {
       // Local sums, then one reduction.
-      std::vector<double> local(14, 0.);
+      std::vector<double> local(12, 0.);
       local[0]        = external_work_local;
       const double *v = velocity.begin();
       for (std::size_t i = 0; i < inverse_mass.size(); ++i)
@@ -116,6 +116,7 @@ namespace pbx
       local[7] = viscous_local;
       for (unsigned int t = 0; t < 3; ++t)
         local[8 + t] = friction_local[t];
+      local[11]         = contact_loss_local;
       const auto global = sum_over_processes(local, comm);
       Energies   e;
       e.external_work        = global[0];
@@ -125,6 +126,7 @@ namespace pbx
       e.fracture             = {{global[4], global[5], global[6]}};
       e.viscous              = global[7];
       e.friction             = {{global[8], global[9], global[10]}};
+      e.contact_loss         = global[11];
       e.thermal              = heat ? heat->total_heat() : 0.;
       return e;
     }
@@ -135,6 +137,15 @@ namespace pbx
       double force_y = 0;
       for (const double r : top_reaction)
         force_y += r;
+      // the impactor's impulses, averaged over the last steps
+      double impulse = 0, duration = 0;
+      for (const auto &[j, dt_j] : support_impulses)
+        {
+          impulse += j;
+          duration += dt_j;
+        }
+      if (duration > 0)
+        force_y += impulse / duration;
       force_y        = dealii::Utilities::MPI::sum(force_y, comm);
       const double L = geometry.side_length;
       // Compression positive: the platen pushes down (negative reaction).
@@ -251,6 +262,13 @@ namespace pbx
     // Output
     // ---------------------------------------------------------------------
 
+    double
+    Simulation::max_temperature() const
+    {
+      return heat ? heat->hot_spot_statistics().max_temperature :
+                    loading.initial_temperature;
+    }
+
     void
     Simulation::write_history_row(std::ostream &stress_strain,
                                   std::ostream &energy)
@@ -269,8 +287,8 @@ namespace pbx
              << ',' << e.strain_energy << ',' << e.cohesive_recoverable << ','
              << e.fracture[0] << ',' << e.fracture[1] << ',' << e.fracture[2]
              << ',' << e.viscous << ',' << e.friction[0] << ',' << e.friction[1]
-             << ',' << e.friction[2] << ',' << e.thermal << ',' << e.residual()
-             << '\n';
+             << ',' << e.friction[2] << ',' << e.contact_loss << ','
+             << e.thermal << ',' << e.residual() << '\n';
       stress_strain.flush();
       energy.flush();
     }
@@ -472,8 +490,9 @@ namespace pbx
           contact_counts[1] = c.closed_pairs;
           contact_counts[2] = c.closed_slaves;
         }
-      contact_counts       = sum_over_processes(contact_counts, comm);
-      const Energies     e = energies();
+      contact_counts = sum_over_processes(contact_counts, comm);
+      const double       max_penetration = max_contact_penetration();
+      const Energies     e               = energies();
       std::ostringstream heat_summary;
       if (heat)
         heat->write_summary(heat_summary);
@@ -527,9 +546,12 @@ namespace pbx
         << "contact_faces: " << contact_counts[0] << "\n"
         << "contact_closed_pairs: " << contact_counts[1] << "\n"
         << "contact_closed_nodes: " << contact_counts[2] << "\n"
+        << "contact_max_penetration: " << max_penetration << "\n"
         << "energy_residual_relative: " << residual_relative << "\n"
         << "steps: " << n_steps << "\n"
-        << "time_step: " << dt << "\n"
+        << "time_step: " << step_control.initial_step() << "\n"
+        << "time_step_min: " << smallest_dt << "\n"
+        << "time_step_changes: " << n_step_changes << "\n"
         << "end_time: " << current_time << "\n"
         << "interrupted: " << (interrupted ? "yes" : "no") << "\n"
         << (stop_reason.empty() ? std::string() :
@@ -544,7 +566,9 @@ namespace pbx
         << "face_loop_ns_per_face: "
         << 1e9 * face_seconds / std::max(1u, n_steps) /
              std::max(1u, mesh.n_faces)
-        << "\n";
+        << "\n"
+        << "contact_ms_per_step: "
+        << 1e3 * contact_seconds / std::max(1u, n_steps) << "\n";
       std::ofstream(output_directory + "/summary.txt") << s.str();
 
       if (test_mode)
@@ -567,7 +591,7 @@ namespace pbx
     Simulation::advance_to(const double time)
     {
       while (current_time < time - 1e-9 * dt)
-        make_one_step(current_time + 2 * dt >= time);
+        make_one_step(current_time + 2 * dt >= time, time);
     }
 
     void
@@ -618,7 +642,8 @@ namespace pbx
                  << "time,external_work,kinetic,strain_energy,"
                     "cohesive_recoverable,fracture_grain,fracture_matrix,"
                     "fracture_interface,viscous,friction_grain,"
-                    "friction_matrix,friction_interface,thermal,residual\n";
+                    "friction_matrix,friction_interface,contact_loss,thermal,"
+                    "residual\n";
         }
 
       auto previous_int   = std::signal(SIGINT, on_interrupt);
@@ -644,7 +669,7 @@ namespace pbx
               const bool history_due =
                 current_time + dt >= next_history - tolerance ||
                 current_time + 2 * dt >= end_time;
-              make_one_step(history_due);
+              make_one_step(history_due, end_time);
               if (history_due)
                 {
                   write_history_row(stress_strain, energy);

@@ -65,20 +65,25 @@ namespace pbx
       const FlatMesh                                           &mesh,
       const dealii::LinearAlgebra::distributed::Vector<double> &mass,
       const std::array<PhaseStiffness, 2>                      &phases,
-      const Cohesive::CohesiveLaws                             &cohesive_laws)
+      const Cohesive::CohesiveLaws                             &cohesive_laws,
+      std::vector<double>                                      *cell_omega2)
     {
       const MPI_Comm comm = mesh.partitioner->get_mpi_communicator();
 
       double omega2_bulk = 0, transit = std::numeric_limits<double>::max();
+      if (cell_omega2)
+        cell_omega2->resize(mesh.n_cells);
       for (unsigned int p = 0; p < 2; ++p)
         for (unsigned int c = mesh.phase_begin[p]; c < mesh.phase_begin[p + 1];
              ++c)
           {
-            omega2_bulk =
-              std::max(omega2_bulk,
-                       element_eigenvalue(&mesh.cell_gradients[6 * c],
-                                          mesh.cell_area[c],
-                                          phases[p]));
+            const double omega2 =
+              element_eigenvalue(&mesh.cell_gradients[6 * c],
+                                 mesh.cell_area[c],
+                                 phases[p]);
+            omega2_bulk = std::max(omega2_bulk, omega2);
+            if (cell_omega2)
+              (*cell_omega2)[c] = omega2;
             const double c_d = std::sqrt((phases[p].lambda + 2 * phases[p].mu) /
                                          phases[p].density);
             transit          = std::min(transit, mesh.cell_altitude[c] / c_d);

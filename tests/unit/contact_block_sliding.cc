@@ -1,14 +1,20 @@
-// Contact module: a block sliding on a block. A periodic strip of four
-// failed horizontal faces (length h) is closed by a normal penetration
-// delta, so the normal force is N = k_n delta L. The upper block is then
-// driven tangentially over s = 2.5 h: the node pairs stick, slip, and hand
-// over to node-to-segment contact after half a face length, which carries
-// the contact across the segment ends and the periodic side. The
-// frictional work equals mu N (s - elastic stick slip) within 1 %, the
-// friction force is mu N throughout, and the normal force is unchanged by
-// the hand-over.
+// Contact module: a block sliding on a fixed block. The upper nodes (mass m
+// each, no bulk) of a periodic strip of four failed horizontal faces are
+// pressed down by q and pulled along by p = 2 mu q per node, from rest and in
+// touch. The exact solution of Coulomb sliding: the normal impulse per node
+// and step is q dt, the friction force mu q, the sliding velocity
+// v_x(t) = (p - mu q) t / m and the frictional work mu q x per node. The
+// block slides over 2.5 face lengths, so the node pairs hand over to
+// node-to-segment contact (after half a face length), which carries it
+// across the segment ends and the periodic side. Checked at every step: v_x
+// within one friction impulse of the exact value, penetration below 1e-6 h
+// (what the Jacobi sweeps leave of the coupled node-to-segment constraints),
+// the fixed block takes the load, and the ledger (external work = kinetic
+// energy + frictional heat + normal loss) closes to round-off.
 
 #include <pbx/contact/contact_surfaces.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <vector>
 
@@ -22,80 +28,81 @@ using pbx_tests::relative_error;
 using pbx_tests::rounded;
 
 int
-main()
+main(int argc, char **argv)
 {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::cout << std::setprecision(6);
   const unsigned int n = 4;
-  const double       h = 30e-6, L = n * h;
-  const double       k = 2e16, mu = 0.5;
+  const double       h = 30e-6, mu = 0.5;
+  const double       m = 1e-7, q = 1., p = 2 * mu * q, dt = 1e-9;
   const Strip        strip(n, h, pbx::Cohesive::grain);
-  FrictionParameters p;
-  p.friction_coefficient = mu;
-  p.normal_penalty = p.tangential_penalty = k;
-  const ContactLaws laws(std::array<FrictionParameters, 3>{{p, p, p}});
+  const ContactLaws  laws(std::array<double, 3>{{mu, mu, mu}});
 
-  ContactSurfaces     contact(laws, strip.view);
-  std::vector<double> u(8 * n, 0.), f(8 * n, 0.);
-  contact.add_forces(u.data(), f.data(), true);
-  check(!contact.active() && contact.statistics().segments == 0,
-        "nothing set up before the first failure");
+  ContactSurfaces contact(laws, strip.view);
+  Dynamics        run(contact, upper_block_masses(n, m), dt);
+  load_upper(run.load, n, p, -q);
+  run.step();
+  check(!contact.active() && contact.statistics().segments == 0 && run.u[3] < 0,
+        "nothing set up before the first failure, and no contact");
   for (unsigned int face = 0; face < n; ++face)
     for (unsigned int pair = 0; pair < 2; ++pair)
       contact.register_failed_pair(face, pair);
+  run.u        = 0;
+  run.v        = 0;
+  run.external = 0;
 
-  // Close the contact: N = k delta L.
-  const double delta = 1e-4 * h;
-  const double N     = k * delta * L;
-  move_upper(u, n, 0., -delta);
-  std::fill(f.begin(), f.end(), 0.);
-  contact.add_forces(u.data(), f.data(), true);
-  double fx, fy;
-  upper_force(f, n, fx, fy);
-  std::cout << "normal force / N = " << rounded(fy / N) << "\n";
-  check(relative_error(fy, N) < 1e-12, "closed pairs carry N");
-  check(contact.statistics().segments == 2 * n &&
-          contact.statistics().slaves == 4 * n,
-        "segments and slave nodes of the failed faces");
-
-  // Slide over s = 2.5 h in small increments.
-  const double       s       = 2.5 * h;
-  const unsigned int n_steps = 5000;
-  double             work = 0, worst_friction = 0, worst_normal = 0;
-  bool               handed_over = false;
-  for (unsigned int i = 1; i <= n_steps; ++i)
+  const double a        = (p - mu * q) / m;
+  double worst_velocity = 0, worst_support = 0, worst_ledger = 0, lowest = 0;
+  bool   handed_over = false, nts_closed = true;
+  unsigned int steps = 0;
+  for (double t = dt; run.u[2] < 2.5 * h; t += dt, ++steps)
     {
-      const double x = s * i / n_steps;
-      move_upper(u, n, x, -delta);
-      std::fill(f.begin(), f.end(), 0.);
-      contact.add_forces(u.data(), f.data(), true);
-      work += contact.step_friction().work[pbx::Cohesive::grain];
-      upper_force(f, n, fx, fy);
-      if (x > 0.01 * h)
-        {
-          worst_friction =
-            std::max(worst_friction, relative_error(-fx, mu * N));
-          worst_normal = std::max(worst_normal, relative_error(fy, N));
-        }
+      run.step();
+      for (unsigned int k = 0; k < n; ++k)
+        for (const unsigned int node : {2u, 6u})
+          {
+            worst_velocity =
+              std::max(worst_velocity, std::abs(run.v[8 * k + node] - a * t));
+            lowest = std::min(lowest, run.u[8 * k + node + 1]);
+          }
+      if (steps > 0)
+        worst_support =
+          std::max(worst_support,
+                   relative_error(-run.support_y, 2 * n * q * dt));
+      worst_ledger = std::max(worst_ledger,
+                              std::abs(run.external - run.kinetic() -
+                                       run.friction - run.normal_loss) /
+                                run.external);
       if (contact.pair_released(0, 0))
-        handed_over = true;
+        {
+          handed_over = true;
+          nts_closed &= contact.statistics().closed_slaves > 0;
+        }
     }
-  const double stick  = mu * delta; // elastic tangential slip k_t^-1 mu T_n
-  const double target = mu * N * s;
-  std::cout << "frictional work / (mu N s) = " << rounded(work / target, 4)
-            << "\n"
-            << "frictional work / (mu N (s - stick slip)) = "
-            << rounded(work / (mu * N * (s - stick)), 6) << "\n";
-  check(relative_error(work, target) < 0.01, "work = mu N s within 1 %");
-  check(relative_error(work, mu * N * (s - stick)) < 1e-6,
-        "work = mu N (s - stick slip)");
-  check(worst_friction < 1e-6, "friction force = mu N while sliding");
-  check(worst_normal < 1e-9, "normal force unchanged by the hand-over");
-  check(handed_over && contact.statistics().closed_pairs == 0 &&
-          contact.statistics().closed_slaves == 4 * n,
+  const double x = run.u[2];
+  std::cout << "slid " << rounded(x / h, 3) << " h in " << steps << " steps\n"
+            << "worst |v_x - a t| / (mu q dt / m) = "
+            << rounded(worst_velocity / (mu * q * dt / m), 2) << "\n"
+            << "frictional work / (2 n mu q x) = "
+            << rounded(run.friction / (2 * n * mu * q * x), 4) << "\n";
+  check(worst_velocity <= mu * q * dt / m,
+        "v_x = (p - mu q) t / m within one friction impulse");
+  check(relative_error(run.friction, 2 * n * mu * q * x) < 1e-3,
+        "frictional work = mu q x per node");
+  // The coupled node-to-segment constraints are solved by a fixed number of
+  // Jacobi sweeps: what they leave is held, not pushed out.
+  std::cout << "largest penetration / h = " << rounded(-lowest / h, 1) << "\n";
+  check(-lowest < 1e-6 * h, "penetration below 1e-6 h");
+  check(worst_support < 1e-5,
+        "the fixed block takes the load (to the sweeps' convergence)");
+  check(worst_ledger < 1e-10,
+        "ledger closes at every step",
+        std::to_string(worst_ledger));
+  check(handed_over && contact.statistics().closed_pairs == 0 && nts_closed,
         "pairs handed over to node-to-segment contact");
-  check(contact.step_friction().work[pbx::Cohesive::matrix] == 0 &&
-          contact.step_friction().work[pbx::Cohesive::interface] == 0,
+  check(contact.step_ledger().friction.work[pbx::Cohesive::matrix] == 0 &&
+          contact.step_ledger().friction.work[pbx::Cohesive::interface] == 0 &&
+          contact.step_ledger().friction.work[pbx::Cohesive::grain] > 0,
         "booked as grain");
-  std::cout << "search rebuilds: " << contact.statistics().rebuilds << "\n";
   return pbx_tests::exit_code();
 }

@@ -1,73 +1,105 @@
 // Contact module: parameters. The subsection "Contact" declares Enabled,
-// the search settings and, per interface type, mu and the penalties; "auto"
-// penalties are K0 = T_max/(eta0 Delta_nc) of the type, which the cohesive
-// term of the stable step already covers; a larger penalty is reported as not
-// covered, and a malformed one is rejected.
+// the search margin, the release slip, the Jacobi sweeps of the corrector
+// and, per interface type, the Coulomb coefficient mu; the defaults are
+// read, explicit values are read per type, and out-of-range or malformed
+// values are rejected with an error.
 
-#include <pbx/contact/friction_law.h>
+#include <pbx/contact/contact_laws.h>
 
 #include "../tests.h"
 
 using namespace pbx;
 using pbx_tests::check;
-using pbx_tests::relative_error;
+
+namespace
+{
+  /** Whether setting @p entry of @p subsection to @p value is rejected,
+   * when set or when read. */
+  bool
+  rejected(dealii::ParameterHandler &prm,
+           const std::string        &subsection,
+           const std::string        &entry,
+           const std::string        &value)
+  {
+    bool thrown = false;
+    prm.enter_subsection("Contact");
+    if (!subsection.empty())
+      prm.enter_subsection(subsection);
+    try
+      {
+        prm.set(entry, value);
+      }
+    catch (const std::exception &)
+      {
+        thrown = true;
+      }
+    if (!subsection.empty())
+      prm.leave_subsection();
+    prm.leave_subsection();
+    if (!thrown)
+      try
+        {
+          const Contact::ContactLaws laws(prm);
+        }
+      catch (const std::exception &)
+        {
+          thrown = true;
+        }
+    return thrown;
+  }
+} // namespace
 
 int
 main()
 {
   std::cout << std::setprecision(6);
   dealii::ParameterHandler prm;
-  Cohesive::CohesiveLaws::declare_parameters(prm);
   Contact::ContactLaws::declare_parameters(prm);
-  const Cohesive::CohesiveLaws cohesive(prm);
   {
-    const Contact::ContactLaws laws(prm, cohesive);
+    const Contact::ContactLaws laws(prm);
     for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
       {
-        const auto  &c  = laws.law(t).parameters();
-        const double k0 = cohesive.law(t).parameters().initial_stiffness();
         std::cout << Cohesive::type_name(t)
-                  << ": mu = " << c.friction_coefficient
-                  << ", k_n = " << c.normal_penalty
-                  << " Pa/m, k_t = " << c.tangential_penalty << " Pa/m\n";
-        check(c.normal_penalty == k0 && c.tangential_penalty == k0 &&
-                c.friction_coefficient == 0.5,
-              Cohesive::type_name(t) + ": defaults mu = 0.5, penalties K0");
+                  << ": mu = " << laws.friction_coefficient(t) << "\n";
+        check(laws.friction_coefficient(t) == 0.5,
+              Cohesive::type_name(t) + ": default mu = 0.5");
       }
-    check(laws.enabled, "enabled by default");
-    check(laws.covered_by_cohesive_step(cohesive),
-          "default penalties covered by the cohesive stable step");
+    std::cout << "search margin " << laws.search_margin << ", release slip "
+              << laws.release_slip << ", sweeps " << laws.sweeps << "\n";
+    check(laws.enabled && laws.search_margin == 0.25 &&
+            laws.release_slip == 0.5 && laws.sweeps == 8,
+          "defaults: enabled, margin 0.25 h, release 0.5, 8 sweeps");
   }
   prm.enter_subsection("Contact");
   prm.set("Enabled", false);
+  prm.set("Sweeps", "20");
   prm.enter_subsection("Matrix");
-  prm.set("Normal penalty", "1e17");
   prm.set("Friction coefficient", "0.2");
   prm.leave_subsection();
   prm.leave_subsection();
   {
-    const Contact::ContactLaws laws(prm, cohesive);
-    check(!laws.enabled, "Enabled = false read");
-    check(laws.law(Cohesive::matrix).parameters().normal_penalty == 1e17 &&
-            laws.law(Cohesive::matrix).parameters().friction_coefficient == 0.2,
-          "explicit penalty and mu read");
-    check(!laws.covered_by_cohesive_step(cohesive),
-          "a stiffer penalty is reported as not covered");
+    const Contact::ContactLaws laws(prm);
+    check(!laws.enabled && laws.sweeps == 20, "Enabled and Sweeps read");
+    check(laws.friction_coefficient(Cohesive::matrix) == 0.2 &&
+            laws.friction_coefficient(Cohesive::grain) == 0.5,
+          "mu read per type");
   }
-  prm.enter_subsection("Contact");
-  prm.enter_subsection("Grain");
-  prm.set("Tangential penalty", "stiff");
-  prm.leave_subsection();
-  prm.leave_subsection();
+  check(rejected(prm, "Grain", "Friction coefficient", "-0.1"),
+        "negative mu rejected");
+  check(rejected(prm, "Grain", "Friction coefficient", "rough"),
+        "malformed mu rejected");
+  check(rejected(prm, "", "Sweeps", "0"), "zero sweeps rejected");
+  check(rejected(prm, "", "Search margin", "2"),
+        "search margin above one element rejected");
   bool thrown = false;
   try
     {
-      const Contact::ContactLaws laws(prm, cohesive);
+      const Contact::ContactLaws laws(std::array<double, 3>{{0.5, -1, 0.5}});
     }
   catch (const std::exception &)
     {
       thrown = true;
     }
-  check(thrown, "malformed penalty rejected");
+  check(thrown, "negative mu rejected by the constructor");
   return pbx_tests::exit_code();
 }

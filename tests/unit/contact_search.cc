@@ -1,16 +1,19 @@
 // Contact module: the node-to-segment search. On a periodic strip of
-// failed faces the upper block slides over 4.5 face lengths; the node a+ of
-// face 0 leaves its pair after half a face, touches its original partner
-// segment, is caught by each next segment in turn and, past x = L, by the
-// first one again through the periodic shift. Face 2 fails only after the
-// sliding started (incremental insertion into the search). The node a-
-// of face 0 at x = 0 finds the segment near x = L. In an unconfined scene
-// the traction-free sides enter at the first failure, and a free-side node
-// pressed by a failed face's segment is pushed out: the penetration it is
-// found with is not resisted (it would be energy from nothing), every
-// further one is.
+// failed faces the upper block (free nodes pressed down and pulled along,
+// explicit dynamics with the corrector) slides over 4.5 face lengths; the
+// node a+ of face 0 leaves its pair after half a face, touches its original
+// partner segment, is caught by each next segment in turn and, past x = L,
+// by the first one again through the periodic shift. Face 2 fails only
+// after the sliding started (incremental insertion into the search; its
+// upper nodes are held fixed). The node a- of face 0 at x = 0 finds the
+// segment near x = L. In an unconfined scene the traction-free sides enter
+// at the first failure; a penetration a free-side node is found with is
+// held, not pushed out (that would be energy from nothing), and a further
+// approach of the intruding segment pushes the node along.
 
 #include <pbx/contact/contact_surfaces.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <algorithm>
 #include <vector>
@@ -41,47 +44,49 @@ namespace
 } // namespace
 
 int
-main()
+main(int argc, char **argv)
 {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::cout << std::setprecision(6);
-  const double       h = 30e-6, k = 2e16;
-  FrictionParameters p;
-  p.friction_coefficient = 0.5;
-  p.normal_penalty = p.tangential_penalty = k;
-  const ContactLaws laws(std::array<FrictionParameters, 3>{{p, p, p}});
+  const double      h = 30e-6, mu = 0.5, m = 1e-7, q = 1., dt = 1e-9;
+  const ContactLaws laws(std::array<double, 3>{{mu, mu, mu}});
 
   {
     const unsigned int  n = 4;
     const Strip         strip(n, h, pbx::Cohesive::grain);
     ContactSurfaces     contact(laws, strip.view);
-    std::vector<double> u(8 * n, 0.), f(8 * n, 0.);
+    std::vector<double> mass = upper_block_masses(n, m);
+    for (const unsigned int d : {18u, 19u, 22u, 23u}) // upper nodes of face 2
+      mass[d] = 0;
+    Dynamics run(contact, mass, dt);
+    load_upper(run.load, n, 2 * mu * q, -q);
     for (const unsigned int face : {0u, 1u, 3u})
       for (unsigned int pair = 0; pair < 2; ++pair)
         contact.register_failed_pair(face, pair);
-    const double              delta = 1e-4 * h;
     std::vector<unsigned int> sequence;
-    bool                      periodic_ok = false, all_closed = true;
-    const unsigned int        n_steps = 4500;
-    for (unsigned int i = 0; i <= n_steps; ++i)
+    bool periodic_ok = false, periodic_seen = false, all_closed = true,
+         face_2_added = false;
+    while (run.u[2] < 4.5 * h)
       {
-        const double x = 4.5 * h * i / n_steps;
-        if (i == 1500)
-          for (unsigned int pair = 0; pair < 2; ++pair)
-            contact.register_failed_pair(2, pair);
-        move_upper(u, n, x, -delta);
-        std::fill(f.begin(), f.end(), 0.);
-        contact.add_forces(u.data(), f.data(), false);
-        const unsigned int s = contact.slave_of_face_node(0, 2); // a+
-        const unsigned int m = contact.master_of(s);
-        if (m != ContactSurfaces::invalid)
+        if (!face_2_added && run.u[2] > 1.5 * h)
           {
-            const unsigned int face = face_of_segment(contact, m, n, 0);
+            for (unsigned int pair = 0; pair < 2; ++pair)
+              contact.register_failed_pair(2, pair);
+            face_2_added = true;
+          }
+        run.step();
+        const double       x      = run.u[2];
+        const unsigned int s      = contact.slave_of_face_node(0, 2); // a+
+        const unsigned int master = contact.master_of(s);
+        if (master != ContactSurfaces::invalid)
+          {
+            const unsigned int face = face_of_segment(contact, master, n, 0);
             if (sequence.empty() || sequence.back() != face)
               sequence.push_back(face);
           }
-        else if (x > 0.5 * h + 1e-3 * h)
+        else if (contact.pair_released(0, 0))
           all_closed = false;
-        if (std::abs(x - 0.75 * h) < 0.5 * 4.5 * h / n_steps)
+        if (!periodic_seen && x > 0.75 * h)
           {
             const unsigned int am =
               contact.master_of(contact.slave_of_face_node(0, 0)); // a-
@@ -90,6 +95,7 @@ main()
                       << face_of_segment(contact, am, n, 1) << "\n";
             periodic_ok = am != ContactSurfaces::invalid &&
                           am == contact.segment_of_face(3, 1);
+            periodic_seen = true;
           }
       }
     std::cout << "a+ of face 0 touches the lower side of faces:";
@@ -103,8 +109,9 @@ main()
   }
 
   {
-    // Unconfined: one failed face along y = 0 (dofs 0..7) and one cell with
-    // a free edge on x = 0 (dofs 8..13), vertices (0,0), (h/2,h/2), (0,h).
+    // Unconfined: one failed face along y = 0 (dofs 0..7, prescribed) and
+    // one cell with a free edge on x = 0 (dofs 8..13, mass m), vertices
+    // (0,0), (h/2,h/2), (0,h).
     Strip                     strip(1, h, pbx::Cohesive::grain);
     std::vector<unsigned int> cell_dofs     = {8, 9, 10, 11, 12, 13};
     std::vector<double>       cell_vertices = {0, 0, 0.5 * h, 0.5 * h, 0, h};
@@ -113,46 +120,55 @@ main()
     strip.view.n_cells                      = 1;
     strip.view.cell_dofs                    = cell_dofs.data();
     strip.view.cell_vertices                = cell_vertices.data();
-    ContactSurfaces     contact(laws, strip.view);
-    std::vector<double> u(14, 0.), f(14, 0.);
-    contact.add_forces(u.data(), f.data(), false);
+    ContactSurfaces contact(laws, strip.view);
+    using Vector = StepState::Vector;
+    Vector u(14), v(14), f(14), inverse_mass(14), scratch(14);
+    for (unsigned int i = 8; i < 14; ++i)
+      inverse_mass[i] = 1 / m;
+    StepState state;
+    state.time_step    = dt;
+    state.displacement = &u;
+    state.velocity     = &v;
+    state.force        = &f;
+    state.inverse_mass = &inverse_mass;
+    contact.correct(state, scratch);
     check(contact.statistics().segments == 0, "no free sides before failure");
     contact.register_failed_pair(0, 0);
     contact.register_failed_pair(0, 1);
     // Stand the upper side of the face up at x = h/1000, facing +x, across
-    // the free edge.
+    // the free edge, at rest.
     u[2] = 1e-3 * h;
     u[3] = -0.5 * h;
     u[6] = 1e-3 * h - h;
     u[7] = 1.5 * h;
-    contact.add_forces(u.data(), f.data(), false);
+    contact.correct(state, scratch);
     const auto stats = contact.statistics();
     std::cout << "unconfined: segments " << stats.segments << ", slave nodes "
-              << stats.slaves << ", closed " << stats.closed_slaves << "\n";
+              << stats.slaves << "\n";
     check(stats.segments == 3 && stats.slaves == 6,
           "free side added at the first failure");
-    // the free sides enter first: slave nodes 0 and 1
-    const unsigned int free_0 = 0, free_1 = 1;
-    check(contact.master_of(free_0) == contact.segment_of_face(0, 1) &&
-            contact.master_of(free_1) == contact.segment_of_face(0, 1),
-          "free-side nodes find the intruding segment");
-    check(f[8] == 0 && f[12] == 0, "penetration at first contact not resisted");
-    // press 1e-3 h further
-    std::fill(f.begin(), f.end(), 0.);
+    check(u[8] == 0 && u[12] == 0 && stats.closed_slaves == 0,
+          "penetration at first contact held, not pushed out");
+    // The segment moves on by 1e-3 h within the step.
+    v[2] = v[6] = 1e-3 * h / dt;
     u[2] += 1e-3 * h;
     u[6] += 1e-3 * h;
-    contact.add_forces(u.data(), f.data(), false);
-    const double expected = 0.5 * 0.5 * h * k * 1e-3 * h;
-    check(relative_error(f[12], expected) < 1e-9 &&
-            relative_error(f[8], expected) < 1e-9,
-          "free-side nodes pushed out by k_n (g - g_first) w/2");
-    // back to where contact began: no force, then out of contact
-    std::fill(f.begin(), f.end(), 0.);
-    u[2] -= 1e-3 * h;
-    u[6] -= 1e-3 * h;
-    contact.add_forces(u.data(), f.data(), false);
-    check(std::abs(f[8]) < 1e-9 * expected && std::abs(f[12]) < 1e-9 * expected,
-          "no force at the first-contact position");
+    contact.correct(state, scratch);
+    // the free sides entered first: slave nodes 0 and 1
+    check(contact.master_of(0) == contact.segment_of_face(0, 1) &&
+            contact.master_of(1) == contact.segment_of_face(0, 1),
+          "free-side nodes find the intruding segment");
+    std::cout << "free-side nodes pushed by " << rounded(u[8] / (1e-3 * h), 9)
+              << " and " << rounded(u[12] / (1e-3 * h), 9)
+              << " x the approach\n";
+    check(relative_error(u[8], 1e-3 * h) < 1e-9 &&
+            relative_error(u[12], 1e-3 * h) < 1e-9 && u[10] == 0,
+          "the approach pushes the free-side nodes along");
+    double support = 0;
+    for (const auto &[dof, impulse] : contact.step_ledger().boundary_impulses)
+      support += impulse;
+    check(relative_error(-support, 2 * m * 1e-3 * h / dt) < 1e-9,
+          "the prescribed segment takes the impulse");
   }
   return pbx_tests::exit_code();
 }

@@ -1,9 +1,13 @@
 #ifndef pbx_tests_contact_tools_h
 #define pbx_tests_contact_tools_h
 
-// A periodic strip of failed horizontal faces for the contact unit tests.
+// A periodic strip of failed horizontal faces for the contact unit tests,
+// and the central difference scheme of the solver on free nodes (no bulk)
+// with the contact corrector between predictor and force evaluation.
 
 #include <pbx/contact/contact_surfaces.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
 
 #include <array>
 #include <vector>
@@ -52,12 +56,13 @@ namespace contact_tests
     }
   };
 
-  /** Displace every plus-side node by (sx, sy). */
+  /** Set every plus-side node's (x, y) entries of @p u to (sx, sy). */
+  template <typename VectorType>
   inline void
-  move_upper(std::vector<double> &u,
-             const unsigned int   n,
-             const double         sx,
-             const double         sy)
+  move_upper(VectorType        &u,
+             const unsigned int n,
+             const double       sx,
+             const double       sy)
   {
     for (unsigned int k = 0; k < n; ++k)
       for (const unsigned int node : {2u, 6u})
@@ -68,11 +73,9 @@ namespace contact_tests
   }
 
   /** Total force on the plus-side nodes. */
+  template <typename VectorType>
   inline void
-  upper_force(const std::vector<double> &f,
-              const unsigned int         n,
-              double                    &fx,
-              double                    &fy)
+  upper_force(const VectorType &f, const unsigned int n, double &fx, double &fy)
   {
     fx = fy = 0;
     for (unsigned int k = 0; k < n; ++k)
@@ -83,15 +86,109 @@ namespace contact_tests
         }
   }
 
-  inline std::array<FrictionParameters, 3>
-  parameters(const double mu, const double kn, const double kt)
+  /**
+   * Velocity Verlet on lumped masses loaded by constant external forces,
+   * with ContactSurfaces::correct() after the predictor, as in the solver.
+   * A dof with mass 0 is fixed. Keeps the ledger: external work (exact for
+   * constant loads), frictional heat, normal loss and the impulses the fixed
+   * dofs take.
+   */
+  struct Dynamics
   {
-    FrictionParameters p;
-    p.friction_coefficient = mu;
-    p.normal_penalty       = kn;
-    p.tangential_penalty   = kt;
-    return {{p, p, p}};
+    using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+
+    ContactSurfaces    &contact;
+    const double        dt;
+    Vector              u, v, f, inverse_mass, scratch;
+    std::vector<double> mass, load;
+    double              external = 0, friction = 0, normal_loss = 0;
+    /** Sum of the impulses on fixed dofs in the last step (x, y). */
+    double support_x = 0, support_y = 0;
+
+    Dynamics(ContactSurfaces           &contact,
+             const std::vector<double> &mass,
+             const double               dt)
+      : contact(contact)
+      , dt(dt)
+      , u(mass.size())
+      , v(mass.size())
+      , f(mass.size())
+      , inverse_mass(mass.size())
+      , scratch(mass.size())
+      , mass(mass)
+      , load(mass.size(), 0.)
+    {
+      for (unsigned int i = 0; i < mass.size(); ++i)
+        inverse_mass[i] = mass[i] > 0 ? 1. / mass[i] : 0.;
+    }
+
+    double
+    kinetic() const
+    {
+      double e = 0;
+      for (unsigned int i = 0; i < mass.size(); ++i)
+        e += 0.5 * mass[i] * v[i] * v[i];
+      return e;
+    }
+
+    void
+    step()
+    {
+      for (unsigned int i = 0; i < mass.size(); ++i)
+        f[i] = load[i];
+      for (unsigned int i = 0; i < mass.size(); ++i)
+        {
+          v[i] += 0.5 * dt * inverse_mass[i] * f[i];
+          if (mass[i] > 0)
+            {
+              external += load[i] * dt * v[i];
+              u[i] += dt * v[i];
+            }
+        }
+      StepState state;
+      state.time_step    = dt;
+      state.displacement = &u;
+      state.velocity     = &v;
+      state.force        = &f;
+      state.inverse_mass = &inverse_mass;
+      const std::vector<double> before(u.begin(), u.end());
+      contact.correct(state, scratch);
+      // the corrections move the loaded nodes too
+      for (unsigned int i = 0; i < mass.size(); ++i)
+        if (mass[i] > 0)
+          external += load[i] * (u[i] - before[i]);
+      const StepLedger &ledger = contact.step_ledger();
+      friction += ledger.friction.total();
+      normal_loss += ledger.normal_loss;
+      support_x = support_y = 0;
+      for (const auto &[dof, impulse] : ledger.boundary_impulses)
+        (dof % 2 == 0 ? support_x : support_y) += impulse;
+      for (unsigned int i = 0; i < mass.size(); ++i)
+        v[i] += 0.5 * dt * inverse_mass[i] * f[i];
+    }
+  };
+
+  /** Masses of a strip: m on the plus-side nodes, the minus side fixed. */
+  inline std::vector<double>
+  upper_block_masses(const unsigned int n, const double m)
+  {
+    std::vector<double> mass(8 * n, 0.);
+    for (unsigned int k = 0; k < n; ++k)
+      for (const unsigned int node : {2u, 6u})
+        mass[8 * k + node] = mass[8 * k + node + 1] = m;
+    return mass;
   }
+
+  /** Load (qx, qy) on every plus-side node. */
+  inline void
+  load_upper(std::vector<double> &load,
+             const unsigned int   n,
+             const double         qx,
+             const double         qy)
+  {
+    move_upper(load, n, qx, qy);
+  }
+
 } // namespace contact_tests
 
 #endif

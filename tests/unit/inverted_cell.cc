@@ -1,13 +1,15 @@
 // A run the mesh cannot follow stops cleanly on every process: a binder
-// block hit at 3000 m/s with a 1 ns ramp inverts a cell near the impact
-// face. run() writes the results so far (energy.csv up to then, summary.txt
-// with interrupted: yes and stopped_by naming the cell) and then throws one
-// error, on 1 and 2 processes alike, that says where and when. (The
-// energies at the stop differ between 1 and 2 processes: at 3000 m/s the
-// faces fail chaotically, one face more on 2 processes.)
+// block hit at 3000 m/s with a 1 ns ramp, contact off (failed faces let
+// the material through), inverts a cell near the impact face. run() writes the
+// results so far (energy.csv up to then, summary.txt with interrupted: yes and
+// stopped_by naming the cell) and then throws one error, on 1 and 2 processes
+// alike, that says where and when. (The energies at the stop differ between 1
+// and 2 processes: at 3000 m/s the faces fail chaotically, one face more on 2
+// processes.)
 
 #include <deal.II/base/exceptions.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +35,7 @@ main(int argc, char **argv)
     "subsection Loading\n set Impact velocity = 3000\n"
     " set Ramp time = 1e-9\nend\n"
     "subsection Time\n set End time = 1e-7\nend\n"
+    "subsection Contact\n set Enabled = false\nend\n"
     "subsection Output\n set Directory = " +
     directory + "\n set Test mode = true\nend\n");
   std::string message;
@@ -49,21 +52,28 @@ main(int argc, char **argv)
   for (const char c : message)
     if (c != '\n')
       flat += c;
-  check(flat.find("binder cell centred at (0.015, 0.295) mm") !=
-            std::string::npos &&
-          flat.find("inverted") != std::string::npos,
-        "the error names the inverted cell");
-  check(flat.find("At t = 9e-08 s") != std::string::npos,
-        "the error says when");
+  // "At t = <time> s the binder cell centred at (<x>, <y>) mm is inverted"
+  const std::size_t at   = flat.find("At t = "),
+                    cell = flat.find(" s the binder cell centred at (");
+  check(at != std::string::npos && cell != std::string::npos &&
+          flat.find("inverted") != std::string::npos &&
+          flat.find("det F = -") != std::string::npos,
+        "the error says when and names the inverted cell");
+  const std::string when =
+    at != std::string::npos && cell != std::string::npos ?
+      flat.substr(at, cell - at) :
+      std::string("?");
+  const double t = std::atof(when.substr(7).c_str());
+  check(t > 0 && t < 1e-7, "it stopped before the end time");
   if (root)
     {
       std::ifstream     summary(directory + "/summary.txt");
       std::stringstream text;
       text << summary.rdbuf();
       check(text.str().find("interrupted: yes") != std::string::npos &&
-              text.str().find("stopped_by: At t = 9e-08 s the binder cell") !=
+              text.str().find("stopped_by: " + when + " s the binder cell") !=
                 std::string::npos,
-            "summary.txt written, with the reason");
+            "summary.txt written, with the same reason");
       std::ifstream energy(directory + "/energy.csv");
       unsigned int  rows = 0;
       for (std::string line; std::getline(energy, line);)

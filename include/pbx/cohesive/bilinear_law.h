@@ -155,6 +155,17 @@ namespace pbx
         return phi0 * (eta - p.eta0) / (1. - p.eta0);
       }
 
+      /**
+       * Elastic energy per unit area (J/m^2) of the compression penalty at
+       * @p dn (m): K0 min(Delta_n, 0)^2 / 2. At failure it is all that is
+       * left of the recoverable energy (the softened shear part vanishes).
+       */
+      inline double
+      compression_energy(const double dn) const
+      {
+        return dn < 0 ? 0.5 * k0 * dn * dn : 0.;
+      }
+
       /** Whether a state has failed for good. */
       static bool
       failed(const double lambda_max)

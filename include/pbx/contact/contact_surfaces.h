@@ -1,13 +1,17 @@
 #ifndef pbx_contact_contact_surfaces_h
 #define pbx_contact_contact_surfaces_h
 
-#include <pbx/contact/friction_law.h>
+#include <pbx/contact/contact_laws.h>
 #include <pbx/contact/heat_partition.h>
 
+#include <deal.II/lac/la_parallel_vector.h>
+
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace pbx
@@ -36,6 +40,28 @@ namespace pbx
       /** Flat cells [0, first_grain_cell) are binder, the rest grain. */
       unsigned int first_grain_cell = 0;
 
+      /** Key of each face, the same on every process (FlatMesh::face_key);
+       * may be null on one process. */
+      const std::uint64_t *face_key = nullptr;
+
+      /**
+       * Faces of the ghost layer computed by other processes, in the layout
+       * above, with the phases of their two sides (0 binder, 1 grain) and
+       * their keys; and the ghost cells (for their free sides).
+       */
+      unsigned int         n_ghost_faces       = 0;
+      const unsigned int  *ghost_face_dofs     = nullptr;
+      const double        *ghost_face_tangent  = nullptr;
+      const double        *ghost_face_weight   = nullptr;
+      const unsigned char *ghost_face_type     = nullptr;
+      const double        *ghost_face_vertices = nullptr;
+      const unsigned char *ghost_face_phases   = nullptr;
+      const std::uint64_t *ghost_face_key      = nullptr;
+      unsigned int         n_ghost_cells       = 0;
+      const unsigned int  *ghost_cell_dofs     = nullptr;
+      const double        *ghost_cell_vertices = nullptr;
+      const unsigned char *ghost_cell_phase    = nullptr;
+
       double side_length  = 0; //!< L (m)
       double element_size = 0; //!< h (m): side of the crossed squares
       /** Left and right sides periodic (confined); else traction-free. */
@@ -50,46 +76,88 @@ namespace pbx
     };
 
     /**
-     * Contact and friction on failed cohesive faces and free surfaces
-     * (DESIGN.md section 5).
+     * What the corrector reads and corrects in one step of the central
+     * difference scheme: vectors with the layout of the displacement, read
+     * and written through local indices (owned, then ghost entries).
+     */
+    struct StepState
+    {
+      using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+
+      double time_step = 0; //!< dt (s)
+      /** Predicted displacement u* = u^n + dt v^{n+1/2} (m); corrected. */
+      Vector *displacement = nullptr;
+      /** Half-step velocity v^{n+1/2} (m/s); corrected. */
+      Vector *velocity = nullptr;
+      /** Forces f^n of the first half kick (N/m), owned entries. */
+      const Vector *force = nullptr;
+      /** Inverse lumped mass (1/(kg/m)), 0 on prescribed components, with
+       * ghost values. */
+      const Vector *inverse_mass = nullptr;
+    };
+
+    /** Energy taken out of the mechanics by the corrections of a step. */
+    struct StepLedger
+    {
+      /** Frictional heat by interface type (J/m). */
+      FrictionLedger friction;
+      /** Loss of the normal (inelastic) corrections (J/m). */
+      double normal_loss = 0;
+      /**
+       * Impulses on prescribed components (owned local index, N s/m), as
+       * many entries per index as sweeps reached it: the support (the
+       * impactor or the fixed bottom) takes them, so they belong to its
+       * reaction and to the external work.
+       */
+      std::vector<std::pair<unsigned int, double>> boundary_impulses;
+    };
+
+    /**
+     * Contact and Coulomb friction on failed cohesive faces and free
+     * surfaces, enforced kinematically by impulses between the position
+     * predictor and the force evaluation (doc/contact.md).
      *
-     * <h3>Node pairs of failed faces</h3>
-     * A node pair whose cohesive state has failed (lambda_max >= 1) is
-     * handed over by register_failed_pair(). It then interacts through
-     * FrictionLaw with the separation of the cohesive loop: the tangent t
-     * of the current mid-surface of the face, n = (-t_y, t_x),
-     * Delta_n = [u].n, Delta_t = [u].t and the Lobatto weight w = |face|/2:
-     * @f[ f^- = w\,(T_n n + T_t t), \qquad f^+ = -f^-. @f]
+     * <h3>Constraints</h3>
+     * - A node pair of a failed face (handed over by
+     *   register_failed_pair()): the gap is its normal separation
+     *   g = Delta_n in the rotating frame of Cohesive::FaceFrame, with the
+     *   gradient -n on the minus node and +n on the plus node (n held fixed
+     *   within the step), so the corrections conserve linear momentum.
+     * - A slave node against a segment (node-to-segment): both sides of a
+     *   failed face are segments, oriented so that the right normal n of
+     *   x_2 - x_1 points out of their cell, and so are the traction-free
+     *   sides of unconfined scenes. Slaves are the nodes of free sides and
+     *   the two nodes of a node pair whose tangential separation has passed
+     *   ContactLaws::release_slip times the face length (for good). A slave
+     *   s is judged against the closest segment facing its own side (not
+     *   containing s), with xi = (x_s - x_1).e/|e|^2 in [0, 1] and
+     *   g = (x_s - x_1).n, and at most search_margin h behind it; the gap
+     *   gradient is (n, -(1-xi) n, -xi n) on (s, 1, 2).
      *
-     * <h3>Node-to-segment contact</h3>
-     * Every side of a registered face and every traction-free side of a
-     * cell (unconfined scenes) is a segment, oriented so that its outward
-     * normal is the right normal of x_2 - x_1; each of its two DG nodes is a
-     * slave node of weight w = |segment|/2. A slave node is active when it
-     * is on a free side, or when its node pair has slid by more than
-     * ContactLaws::release_slip times the face length. An active slave s
-     * finds the closest segment m (both sides searched, so each pass uses
-     * half the weight) with
-     * @f[ \xi = \frac{(x_s - x_1)\cdot e}{|e|^2}\in[0,1],\quad
-     *     g = (x_s - x_1)\cdot n_m^{out} < 0,\quad
-     *     n_s^{out}\cdot n_m^{out} < 0, @f]
-     * e = x_2 - x_1, and not sharing a DG node with s; it receives
-     * @f[ f_s = \tfrac12 w\,(T_n n + T_t t),\quad n = -n_m^{out},\quad
-     *     t = e/|e|, @f]
-     * and the segment's nodes -(1 - xi) f_s and -xi f_s. The segment m is
-     * the closest facing one (distance to its closest point), so that a
-     * node near a corner or junction of the master surface is not judged
-     * against a segment whose line it has crossed far from the material.
-     * T_n acts on g - g_0: the penetration g_0 a slave is found with on
-     * first contact (after a node pair's hand-over: the pair's own
-     * penetration), or the jump of g when it passes a kink onto the next
-     * segment, is not resisted, since pushing it out would release penalty
-     * energy made from nothing; g_0 relaxes towards 0 as the slave comes
-     * out (g_0 = min(0, max(g_0, g))). Without this a 500 m/s impact with
-     * mu = 0 gained 9-12 % of the external work. The tangential
-     * increment is the slip of s relative to the material point it touched
-     * in the last step (evaluated on that segment in the current
-     * configuration), so contact carries over from one segment to the next.
+     * <h3>Corrector</h3>
+     * With the gap g* at the predicted positions and g^n at the start of
+     * the step, a constraint requires g^{n+1} >= g_req = min(0, g^n): the
+     * approach of this step is stopped, and a penetration the step starts
+     * with (a face that failed in compression, a change of segment) is
+     * held, not pushed out, so that a correction never releases energy it
+     * did not take. With B the gap gradient and
+     * M the lumped mass, the impulse J >= 0 along B, with Coulomb friction
+     * |J_t| <= mu J_n along the tangent, changes the velocity by
+     * M^-1 B^T J and the position by dt times that. Constraints that share
+     * nodes are solved together by a few projected Jacobi sweeps in which
+     * each constraint uses the diagonal D = sum_i |B_i| S_i / m_i with
+     * S_i = sum over the constraints at node i of |B_i| (mass splitting),
+     * so a sweep never overshoots; each sweep is one exchange of ghost
+     * contributions, and the result does not depend on the partition.
+     *
+     * <h3>Energy</h3>
+     * An impulse J at the half step of velocity Verlet does the work
+     * J.(v^{n+1/2,+} + v^{n-1/2,+})/2, i.e. J.(u^{n+1} - u^{n-1})/(2 dt),
+     * where v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n; with this the
+     * ledger closes to round-off. Its tangential part is the frictional
+     * heat (by interface type, split between the sides by eq. 17), its
+     * normal part the loss of the inelastic normal correction
+     * (StepLedger::normal_loss).
      *
      * <h3>Search</h3>
      * Candidate segments of every slave come from a Boost.Geometry rtree of
@@ -98,19 +166,27 @@ namespace pbx
      * the trees incrementally; the whole search is rebuilt when a node of a
      * contact surface has moved by m/2 since its last entry.
      *
+     * <h3>Parallel</h3>
+     * A node pair is computed by the process that computes its face. A
+     * slave node is computed by the process that owns it, against the
+     * segments of its own faces and of the failed faces of the ghost layer
+     * (MeshView::ghost_face_dofs): the keys of newly failed faces are
+     * exchanged at the start of correct(), so every process registers a
+     * failure in the same step. Each sweep sums the impulses of all
+     * processes on a node before it is corrected, so 1 and N processes
+     * solve the same constraints.
+     *
      * <h3>Cost</h3>
      * Nothing is allocated until the first pair fails; then the free sides
-     * are added. Each call costs O(registered faces + slaves x candidates);
-     * the mesh size does not enter.
-     *
-     * <h3>Energy and heat</h3>
-     * The frictional work of each call (J/m) is booked by interface type
-     * (from the phases of the two sides) and split between the two sides by
-     * eq. 17 (HeatPartition); the side's share goes to its node(s).
+     * are added. Each call costs O(registered faces + slaves x candidates)
+     * for the detection and O(sweeps x active constraints) for the
+     * correction; the mesh size does not enter.
      */
     class ContactSurfaces
     {
     public:
+      using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+
       static constexpr unsigned int invalid =
         std::numeric_limits<unsigned int>::max();
 
@@ -123,7 +199,7 @@ namespace pbx
       /**
        * Hand node pair @p pair (0: a, 1: b) of face @p face over to contact
        * (call when its lambda_max reaches 1). Cheap: the face is set up at
-       * the next add_forces().
+       * the next correct().
        */
       void
       register_failed_pair(const unsigned int face, const unsigned int pair)
@@ -131,7 +207,8 @@ namespace pbx
         pending.push_back(2 * face + pair);
       }
 
-      /** Whether any face has been handed over. */
+      /** Whether any face has been handed over on this process (its own
+       * or, in parallel, one of the ghost layer). */
       bool
       active() const
       {
@@ -139,47 +216,29 @@ namespace pbx
       }
 
       /**
-       * Add the contact forces at displacement @p u (local vector indices)
-       * to @p f, update the friction states and book the frictional work.
-       * Call once per step, after the cohesive loop and before the ghost
-       * exchange of the forces. With @p with_energy the stored contact
-       * energy is evaluated too.
+       * Detect the contacts at the predicted state and correct it. @p scratch
+       * is a vector with the layout of the displacement; its values are
+       * overwritten. Collective: every process calls it once per step as soon
+       * as any process has contact.
        */
       void
-      add_forces(const double *u, double *f, const bool with_energy);
+      correct(const StepState &state, Vector &scratch);
 
-      /** Frictional work of the last add_forces() by type (J/m). */
-      const FrictionLedger &
-      step_friction() const
+      /** What the last correct() took out of the mechanics. */
+      const StepLedger &
+      step_ledger() const
       {
-        return friction;
+        return ledger;
       }
 
-      /**
-       * Largest penetration of the last add_forces() (m), as
-       * Statistics::max_penetration, without the cost of statistics().
-       */
-      double
-      last_max_penetration() const
-      {
-        return max_penetration;
-      }
-
-      /** Recoverable contact energy at the last add_forces(true) (J/m). */
-      double
-      stored_energy() const
-      {
-        return stored;
-      }
-
-      /** Collect heat per node in add_forces() (off by default). */
+      /** Collect heat per node in correct() (off by default). */
       void
       collect_heat(const bool on)
       {
         heat_wanted = on;
       }
 
-      /** Frictional heat per node of the last add_forces() (J/m). */
+      /** Frictional heat per node of the last correct() (J/m). */
       const std::vector<NodeHeat> &
       heat() const
       {
@@ -196,16 +255,22 @@ namespace pbx
         unsigned int faces = 0, segments = 0, slaves = 0, candidates = 0,
                      closed_pairs = 0, active_slaves = 0, closed_slaves = 0,
                      rebuilds = 0;
-        /**
-         * Largest penetration of the last call (m): -Delta_n of the closed
-         * node pairs, the geometric gap of the closed slave nodes (the part
-         * not resisted included).
-         */
+        /** Largest penetration left after the last correction (m). */
         double max_penetration = 0;
       };
 
       Statistics
       statistics() const;
+
+      /**
+       * Largest penetration left after the last correct() (m), as
+       * Statistics::max_penetration, without the cost of statistics().
+       */
+      double
+      last_max_penetration() const
+      {
+        return max_penetration;
+      }
 
       /** Master segment of slave @p s in the last call, or invalid. */
       unsigned int
@@ -223,10 +288,6 @@ namespace pbx
        * @p face, or invalid. */
       unsigned int
       segment_of_face(const unsigned int face, const unsigned int side) const;
-
-      /** Friction state of node pair @p pair of a registered @p face. */
-      const FrictionState &
-      pair_state(const unsigned int face, const unsigned int pair) const;
 
       /** Whether node pair @p pair of @p face is released to node-to-segment
        * contact. */
@@ -251,19 +312,39 @@ namespace pbx
       {
         std::array<unsigned int, 2> dofs;
         std::array<double, 2>       X;
-        double                      weight;
         unsigned int                segment; //!< its own segment
         unsigned int                pair;    //!< 2 r + pair, or invalid
         unsigned char               phase;
-        // contact state
+        /** Segment it was in contact with in the last call, or invalid. */
         unsigned int master = invalid;
-        double       xi     = 0;
-        double       shift  = 0;
-        double       tau    = 0;
-        /** Penetration not resisted (m, <= 0): see slave_forces(). */
-        double offset = 0;
-        /** Resisted penetration g - offset of the last call (m). */
-        double penetration = 0;
+        /** The other slave entry of the same node, or invalid. */
+        unsigned int twin = invalid;
+      };
+
+      /**
+       * One contact of the step: up to four nodes with gap gradient
+       * B_i = cn[i] n and tangent direction ct[i] t.
+       */
+      struct Constraint
+      {
+        unsigned int n_nodes = 0;
+        unsigned int dofs[4][2]; //!< (x, y) local indices of each node
+        double       cn[4], ct[4];
+        double       nx, ny, tx, ty;
+        double       required;       //!< smallest B.v allowed (m/s)
+        double       gap;            //!< g* (m)
+        double       diagonal_n = 0; //!< D of the normal sweeps
+        double       diagonal_t = 0; //!< D of the tangential sweeps
+        double       mu;             //!< Coulomb coefficient
+        double       jn = 0, jt = 0; //!< accumulated impulses (N s/m)
+        double       wn_before = 0, wt_before = 0; //!< B.v^{n+1/2,-}
+        double       wn_old = 0, wt_old = 0;       //!< B.v^{n-1/2,+}
+
+        unsigned char type;
+        /** Heat: side 0 or 1 of node i and its share of that side's heat. */
+        unsigned char side[4];
+        double        share[4];
+        unsigned char phase[2];
       };
 
       struct SearchTrees;
@@ -285,11 +366,12 @@ namespace pbx
       void
       add_slave(const unsigned int segment,
                 const unsigned int node,
-                const unsigned int pair,
-                const double       weight);
+                const unsigned int pair);
 
       void
-      track(const unsigned int dof, const double *u);
+      track(const unsigned int dof_x,
+            const unsigned int dof_y,
+            const double      *u);
 
       double
       max_motion(const double *u) const;
@@ -304,14 +386,27 @@ namespace pbx
                              const double      *u,
                              const double       inflate);
 
+      /** Constraints of the failed node pairs; releases pairs. */
       void
-      pair_forces(const double *u, double *f, const bool with_energy);
+      collect_pair_constraints(const StepState &state);
 
+      /** Constraints of the active slave nodes. */
       void
-      slave_forces(const double *u, double *f, const bool with_energy);
+      collect_slave_constraints(const StepState &state);
 
+      /** Fill in the velocities and the requirement of a new constraint. */
       void
-      book(const unsigned int type, const double work);
+      finish_constraint(Constraint      &c,
+                        const StepState &state,
+                        const double     held);
+
+      /**
+       * Sum the entries of @p scratch over the processes that hold them
+       * and apply M^-1 scratch to the velocity and dt M^-1 scratch to the
+       * displacement of the owned entries; refresh the ghosts of both.
+       */
+      void
+      apply_impulses(const StepState &state, Vector &scratch);
 
       void
       add_heat(const unsigned int dof, const double heat)
@@ -326,6 +421,13 @@ namespace pbx
       const double        margin;
 
       std::vector<unsigned int> pending;
+      /** Ghost face of each key (faces n_faces + g in face_index). */
+      std::unordered_map<std::uint64_t, unsigned int> ghost_of_key;
+
+      /** Receive the failures of the ghost layer's faces that the other
+       * processes registered since the last call (collective). */
+      void
+      exchange_failures(const MPI_Comm comm);
 
       // Registered faces (node pairs), 2 entries per face where noted.
       std::unordered_map<unsigned int, unsigned int> face_index;
@@ -333,28 +435,31 @@ namespace pbx
       std::vector<double>                            pair_tangent; // 2
       std::vector<double>                            pair_weight;
       std::vector<unsigned char>                     pair_type;
-      std::vector<unsigned char>                     pair_phase;  // 2
-      std::vector<unsigned char>                     pair_flags;  // 2
-      std::vector<FrictionState>                     pair_states; // 2
+      std::vector<unsigned char>                     pair_phase; // 2
+      std::vector<unsigned char>                     pair_flags; // 2
       std::vector<unsigned int>                      pair_slave_base;
       std::vector<unsigned int>                      pair_segment_base;
 
       // Node-to-segment contact
-      std::vector<Segment>                segments;
-      std::vector<Slave>                  slaves;
-      std::vector<std::vector<Candidate>> candidates; // per slave
-      bool                                free_sides_added = false;
+      std::vector<Segment>                           segments;
+      std::vector<Slave>                             slaves;
+      std::vector<std::vector<Candidate>>            candidates;   // per slave
+      std::unordered_map<unsigned int, unsigned int> slave_of_dof; // x dof
+      bool                                           free_sides_added = false;
 
       // Search
       std::unique_ptr<SearchTrees> trees;
-      std::vector<unsigned int>    tracked_dofs;      // x dof of each node
+      std::vector<unsigned int>    tracked_dofs;      // x, y of each node
       std::vector<double>          tracked_reference; // 2 per node
       std::unordered_map<unsigned int, unsigned int> tracked_index;
       unsigned int                                   n_rebuilds = 0;
 
+      // The step's constraints and the dofs they touch
+      std::vector<Constraint>   constraints;
+      std::vector<unsigned int> touched; // dofs, owned or ghost
+
       // Results of the last call
-      FrictionLedger        friction;
-      double                stored      = 0;
+      StepLedger            ledger;
       bool                  heat_wanted = false;
       std::vector<NodeHeat> node_heat;
       unsigned int n_closed_pairs = 0, n_active_slaves = 0, n_closed_slaves = 0;

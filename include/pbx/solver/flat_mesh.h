@@ -5,6 +5,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -77,6 +78,36 @@ namespace pbx
       std::vector<int> face_cells;
       /** Number of faces that join the two periodic sides. */
       unsigned int n_periodic_faces = 0;
+      /**
+       * Key of each face, the same on every process: 3 x the global active
+       * index of the minus cell + the face's number in it.
+       */
+      std::vector<std::uint64_t> face_key;
+
+      // ---- what other processes compute, seen here (for contact) ----
+      /**
+       * Cohesive faces of the ghost layer that another process computes
+       * (one side or both on a ghost cell), in the layout of the face
+       * arrays above: the contact module needs their segments for the nodes
+       * of this process that slide onto them (doc/contact.md, Parallel).
+       */
+      unsigned int               n_ghost_faces = 0;
+      std::vector<unsigned int>  ghost_face_dofs;     //!< 8 per face
+      std::vector<double>        ghost_face_tangent;  //!< 2 per face (m)
+      std::vector<double>        ghost_face_weight;   //!< (m)
+      std::vector<unsigned char> ghost_face_type;     //!< InterfaceType
+      std::vector<double>        ghost_face_vertices; //!< 4 per face (m)
+      /** 2 per face: phase (0 binder, 1 grain) of the minus and plus side. */
+      std::vector<unsigned char> ghost_face_phases;
+      std::vector<std::uint64_t> ghost_face_key;
+      /** Ghost cells: dofs (6 per cell), reference vertices (6 per cell),
+       * phase, as for the owned cells. */
+      unsigned int               n_ghost_cells = 0;
+      std::vector<unsigned int>  ghost_cell_dofs;
+      std::vector<double>        ghost_cell_vertices;
+      std::vector<unsigned char> ghost_cell_phase;
+      /** active_cell_index() of each ghost cell. */
+      std::vector<unsigned int> ghost_cell_active_index;
 
       // ---- boundary nodes ----
       /** Local indices of dofs held at zero (bottom). */

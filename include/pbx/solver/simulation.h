@@ -2,15 +2,16 @@
 #define pbx_solver_simulation_h
 
 #include <pbx/cohesive/bilinear_law.h>
+#include <pbx/contact/contact_laws.h>
 #include <pbx/contact/contact_surfaces.h>
 #include <pbx/contact/flat_mesh_view.h>
-#include <pbx/contact/friction_law.h>
 #include <pbx/heat/temperature_field.h>
 #include <pbx/material/bulk_law.h>
 #include <pbx/mesh/crossed_mesh.h>
 #include <pbx/microstructure/microstructure.h>
 #include <pbx/solver/flat_mesh.h>
 #include <pbx/solver/stable_time_step.h>
+#include <pbx/solver/time_stepping.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -23,6 +24,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace pbx
@@ -96,7 +98,14 @@ namespace pbx
       std::array<double, 3> fracture             = {{0, 0, 0}};
       double                viscous              = 0;
       std::array<double, 3> friction             = {{0, 0, 0}};
-      double                thermal              = 0;
+      /**
+       * Taken out of the mechanics by contact: the loss of the inelastic
+       * normal corrections, and the compression energy of node pairs that
+       * fail in compression (their penalty K0 Delta_n^2/2 is not carried
+       * over by the kinematic contact).
+       */
+      double contact_loss = 0;
+      double thermal      = 0;
 
       /** External work minus everything else. */
       double
@@ -104,7 +113,7 @@ namespace pbx
       {
         return external_work - kinetic - strain_energy - cohesive_recoverable -
                fracture[0] - fracture[1] - fracture[2] - viscous - friction[0] -
-               friction[1] - friction[2];
+               friction[1] - friction[2] - contact_loss;
       }
     };
 
@@ -187,16 +196,31 @@ namespace pbx
       failed_faces() const;
 
       /**
-       * Largest penetration resisted by contact so far, over node pairs and
-       * node-to-segment contacts (m; 0 without contact). Collective.
+       * Largest penetration left by the contact corrector so far, over node
+       * pairs and node-to-segment contacts (m; 0 without contact).
+       * Collective.
        */
       double
       max_contact_penetration() const;
+
+      /**
+       * Largest vertex temperature (K): the initial temperature with heat
+       * off. Collective.
+       */
+      double
+      max_temperature() const;
 
       double
       time_step() const
       {
         return dt;
+      }
+
+      /** Smallest step taken so far (s; the adaptive step control). */
+      double
+      smallest_time_step() const
+      {
+        return smallest_dt;
       }
 
       const StableTimeStep &
@@ -238,14 +262,35 @@ namespace pbx
       }
 
     private:
-      /** One central-difference step of length dt. */
+      /**
+       * One central-difference step of length dt, or shorter so as not to
+       * pass @p stop_time.
+       */
       void
-      make_one_step(const bool with_energy);
+      make_one_step(const bool with_energy, const double stop_time);
 
-      /** Internal forces at the current displacement (into force). */
+      /** Internal forces at the current displacement (into force), the bulk
+       * laws advanced over @p step. */
       template <bool with_energy>
       void
-      compute_forces();
+      compute_forces(const double step);
+
+      /**
+       * Stop free nodes at the impactor face and the anvil (rigid,
+       * frictionless planes) after the predictor of a step of length @p dt
+       * in which the top moves from @p u_top_old to @p u_top_new (m).
+       * Returns the impactor's impulse on the specimen (N s/m).
+       */
+      double
+      hold_at_supports(const double dt,
+                       const double u_top_old,
+                       const double u_top_new);
+
+      /** Shorten (or restore) dt for the current deformation; throws
+       * StepFailure when it has fallen below minimum_step_fraction of the
+       * initial step. Collective. */
+      void
+      adapt_time_step();
 
       void
       print_setup_report() const;
@@ -301,17 +346,45 @@ namespace pbx
       std::unique_ptr<Contact::ContactLaws>     contact_laws;
       std::unique_ptr<Contact::ContactSurfaces> contact; // null if disabled
       double                                    max_penetration_local = 0;
+      /** Whether any process has contact to correct (set each step). */
+      bool contact_active = false;
       /** Fracture energy of the faces failed at t = 0, per type (J/m). */
       std::array<double, 3> initial_fracture_local = {{0, 0, 0}};
       StableTimeStep        stable_step;
-      double                dt           = 0;
-      double                current_time = 0;
-      unsigned int          n_steps      = 0;
+      StepSizeControl       step_control;
+      /** (local y dof, reference y) of the free y components of owned
+       * nodes, which the support planes hold (hold_at_supports()). */
+      std::vector<std::pair<unsigned int, double>> support_nodes;
+      /** Impulses of the impactor on the specimen besides m a - f of its
+       * nodes (contact at its nodes, its face on other nodes) and the step,
+       * (N s/m, s), of the last support_window steps: their mean force is
+       * part of the nominal stress. */
+      static constexpr unsigned int                         support_window = 64;
+      std::array<std::pair<double, double>, support_window> support_impulses;
+      /** Largest bulk eigenvalue of the deformed cells at the last force
+       * evaluation (1/s^2), over all processes. */
+      double bulk_omega2 = 0;
+      /** Flat index of the cell that has it, if this process's. */
+      unsigned int worst_cell = ~0u;
+      /** A run stops when the deformation needs a step below this fraction
+       * of the initial one. */
+      static constexpr double minimum_step_fraction = 0.1;
+      double                  smallest_dt           = 0;
+      unsigned int            n_step_changes        = 0;
+      double                  dt                    = 0;
+      double                  current_time          = 0;
+      unsigned int            n_steps               = 0;
 
-      Vector                     displacement, velocity, force, mass;
-      std::vector<double>        inverse_mass; // owned dofs
-      std::vector<double>        F, F_old, P;  // 4 per cell
-      std::vector<double>        cell_temperature;
+      Vector              displacement, velocity, force, mass;
+      std::vector<double> inverse_mass; // owned dofs
+      /** With contact: 1/m on free components, 0 on prescribed ones (owned
+       * and ghost entries), and the corrector's scratch vector. */
+      Vector contact_inverse_mass, contact_scratch;
+      /** Top dof -> index into top_dofs, and the contact impulses of the
+       * step on each top dof as a force (N/m). */
+      std::unordered_map<unsigned int, unsigned int> top_slot;
+      std::vector<double>                            F, F_old, P; // 4 per cell
+      std::vector<double>                            cell_temperature;
       std::vector<double>        history; // per phase, contiguous
       std::array<std::size_t, 2> history_begin = {{0, 0}};
       std::vector<double>        stored_energy, dissipation; // per cell
@@ -327,10 +400,12 @@ namespace pbx
       double                viscous_local              = 0;
       double                cohesive_recoverable_local = 0;
       std::array<double, 3> friction_local             = {{0, 0, 0}};
+      double                contact_loss_local         = 0;
       double                friction_onset_strain      = -1; // none yet
 
       // Wall time spent in the steps, and in their cell and face loops (s).
-      double step_seconds = 0, cell_seconds = 0, face_seconds = 0;
+      double step_seconds = 0, cell_seconds = 0, face_seconds = 0,
+             contact_seconds = 0;
     };
   } // namespace Solver
 } // namespace pbx

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace pbx
 {
@@ -59,14 +60,16 @@ namespace pbx
 
     /**
      * Evaluate the limits above on the mesh (collective over the
-     * communicator of the mesh's partitioner).
+     * communicator of the mesh's partitioner). With @p cell_omega2 the
+     * element eigenvalue of every locally owned cell is stored there.
      */
     StableTimeStep
     estimate_stable_time_step(
       const FlatMesh                                           &mesh,
       const dealii::LinearAlgebra::distributed::Vector<double> &mass,
       const std::array<PhaseStiffness, 2>                      &phases,
-      const Cohesive::CohesiveLaws                             &cohesive_laws);
+      const Cohesive::CohesiveLaws                             &cohesive_laws,
+      std::vector<double> *cell_omega2 = nullptr);
   } // namespace Solver
 } // namespace pbx
 

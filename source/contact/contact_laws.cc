@@ -1,0 +1,101 @@
+#include <pbx/contact/contact_laws.h>
+
+#include <deal.II/base/exceptions.h>
+
+namespace pbx
+{
+  namespace Contact
+  {
+    namespace
+    {
+      const char *subsection_names[] = {"Grain", "Matrix", "Interface"};
+    } // namespace
+
+    void
+    ContactLaws::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      prm.declare_entry(
+        "Enabled",
+        "true",
+        dealii::Patterns::Bool(),
+        "Whether failed cohesive faces and free surfaces resist "
+        "interpenetration and rub with Coulomb friction (paper section 6), "
+        "by velocity corrections that conserve momentum and add nothing to "
+        "the stable step. Nothing is allocated or computed for contact "
+        "before the first face fails. Off: a failed face transmits nothing, "
+        "not even compression (true/false).");
+      prm.declare_entry(
+        "Search margin",
+        "0.25",
+        dealii::Patterns::Double(0.01, 1),
+        "Node-to-segment search: segment boxes are inflated by this "
+        "fraction of the element size, and the search is rebuilt when a "
+        "node of a contact surface has moved by half of it since the last "
+        "build. Also the deepest penetration a segment catches "
+        "(dimensionless).");
+      prm.declare_entry(
+        "Release slip",
+        "0.5",
+        dealii::Patterns::Double(0.05, 1),
+        "A node pair of a failed face is held as a pair while its "
+        "tangential separation is below this fraction of the face length; "
+        "beyond, its two nodes use node-to-segment contact for good "
+        "(dimensionless).");
+      prm.declare_entry(
+        "Sweeps",
+        "8",
+        dealii::Patterns::Integer(1, 50),
+        "Jacobi sweeps of the impulse corrector per step; contacts that "
+        "share a node converge towards the coupled solution with each sweep "
+        "(a penetration left over is removed in later steps).");
+      for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
+        {
+          prm.enter_subsection(subsection_names[t]);
+          prm.declare_entry("Friction coefficient",
+                            "0.5",
+                            dealii::Patterns::Double(0),
+                            "Coulomb friction coefficient mu of this "
+                            "interface type (dimensionless; the paper gives "
+                            "no value).");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+    }
+
+    ContactLaws::ContactLaws(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      enabled       = prm.get_bool("Enabled");
+      search_margin = prm.get_double("Search margin");
+      release_slip  = prm.get_double("Release slip");
+      sweeps        = prm.get_integer("Sweeps");
+      for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
+        {
+          prm.enter_subsection(subsection_names[t]);
+          mu[t] = prm.get_double("Friction coefficient");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+    }
+
+    ContactLaws::ContactLaws(const std::array<double, 3> &friction_coefficients,
+                             const bool                   enabled,
+                             const double                 search_margin,
+                             const double                 release_slip,
+                             const unsigned int           sweeps)
+      : enabled(enabled)
+      , search_margin(search_margin)
+      , release_slip(release_slip)
+      , sweeps(sweeps)
+      , mu(friction_coefficients)
+    {
+      for (const double m : mu)
+        AssertThrow(m >= 0,
+                    dealii::ExcMessage(
+                      "Contact: the friction coefficient must be >= 0."));
+      AssertThrow(sweeps >= 1,
+                  dealii::ExcMessage("Contact: at least one sweep."));
+    }
+  } // namespace Contact
+} // namespace pbx
