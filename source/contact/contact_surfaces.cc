@@ -737,6 +737,10 @@ namespace pbx
                                       comm) == 0)
         return;
 
+      // Each dof once (a node is in several constraints).
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+
       // Diagonals: S = sum over the constraints at a dof of |B| (normal and
       // tangential), summed over the processes that see the dof.
       for (const Constraint &c : constraints)

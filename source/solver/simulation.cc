@@ -348,13 +348,17 @@ namespace pbx
           for (const unsigned int i : *dofs)
             prescribed[i] = true;
         support_nodes.clear();
+        support_y.assign(inverse_mass.size(),
+                         std::numeric_limits<double>::quiet_NaN());
         for (unsigned int c = 0; c < mesh.n_cells; ++c)
           for (unsigned int a = 0; a < 3; ++a)
             {
               const unsigned int i = mesh.cell_dofs[6 * c + 2 * a + 1];
               if (i < prescribed.size() && !prescribed[i])
-                support_nodes
-                  .emplace_back(i, mesh.cell_vertices[6 * c + 2 * a + 1]);
+                {
+                  support_y[i] = mesh.cell_vertices[6 * c + 2 * a + 1];
+                  support_nodes.emplace_back(i, support_y[i]);
+                }
             }
       }
 
@@ -689,7 +693,10 @@ namespace pbx
                   heat->add_node_heat(h.dof, h.heat);
               // the corrections must not push nodes through the supports
               support_impulse +=
-                hold_at_supports(dt, loading.displacement(current_time), u_top);
+                hold_at_supports(dt,
+                                 loading.displacement(current_time),
+                                 u_top,
+                                 &contact->touched_dofs());
               displacement.update_ghost_values();
             }
           contact_seconds += std::chrono::duration<double>(
@@ -744,9 +751,10 @@ namespace pbx
     }
 
     double
-    Simulation::hold_at_supports(const double dt,
-                                 const double u_top_old,
-                                 const double u_top_new)
+    Simulation::hold_at_supports(const double                     dt,
+                                 const double                     u_top_old,
+                                 const double                     u_top_new,
+                                 const std::vector<unsigned int> *only)
     {
       // The impactor face y = L + u_top(t) and the anvil y = 0 are rigid,
       // frictionless planes. A free node that the predictor carried through
@@ -761,30 +769,36 @@ namespace pbx
       double       *u = displacement.begin(), *v = velocity.begin();
       const double *f           = force.begin();
       double        impulse_top = 0, loss = 0;
-      for (const auto &[i, Y] : support_nodes)
-        {
-          const double y = Y + u[i], y_old = y - dt * v[i];
-          double       du = 0, plane_velocity = 0;
-          bool         at_top = false;
-          if (top_new - y < std::min(0., top_old - y_old))
-            {
-              du             = (top_new - y) - std::min(0., top_old - y_old);
-              plane_velocity = v_plane;
-              at_top         = true;
-            }
-          else if (y < std::min(0., y_old))
-            du = std::min(0., y_old) - y;
-          else
-            continue;
-          const double v_old = v[i] - dt * f[i] * inverse_mass[i];
-          const double J     = mass.local_element(i) * du / dt;
-          v[i] += du / dt;
-          u[i] += du;
-          // work of J on the node, J (v^{n+1/2,+} + v^{n-1/2,+})/2
-          loss += J * plane_velocity - 0.5 * J * (v[i] + v_old);
-          if (at_top)
-            impulse_top += J;
-        }
+      const auto    hold = [&](const unsigned int i, const double Y) {
+        const double y = Y + u[i], y_old = y - dt * v[i];
+        double       du = 0, plane_velocity = 0;
+        bool         at_top = false;
+        if (top_new - y < std::min(0., top_old - y_old))
+          {
+            du             = (top_new - y) - std::min(0., top_old - y_old);
+            plane_velocity = v_plane;
+            at_top         = true;
+          }
+        else if (y < std::min(0., y_old))
+          du = std::min(0., y_old) - y;
+        else
+          return;
+        const double v_old = v[i] - dt * f[i] * inverse_mass[i];
+        const double J     = mass.local_element(i) * du / dt;
+        v[i] += du / dt;
+        u[i] += du;
+        // work of J on the node, J (v^{n+1/2,+} + v^{n-1/2,+})/2
+        loss += J * plane_velocity - 0.5 * J * (v[i] + v_old);
+        if (at_top)
+          impulse_top += J;
+      };
+      if (only == nullptr)
+        for (const auto &[i, Y] : support_nodes)
+          hold(i, Y);
+      else
+        for (const unsigned int i : *only)
+          if (i < support_y.size() && !std::isnan(support_y[i]))
+            hold(i, support_y[i]);
       contact_loss_local += loss;
       return impulse_top;
     }

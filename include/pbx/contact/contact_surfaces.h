@@ -224,6 +224,14 @@ namespace pbx
       void
       correct(const StepState &state, Vector &scratch);
 
+      /** Local indices (x and y, owned or ghost, sorted) of the nodes in
+       * the constraints of the last correct(): all it may have moved. */
+      const std::vector<unsigned int> &
+      touched_dofs() const
+      {
+        return touched;
+      }
+
       /** What the last correct() took out of the mechanics. */
       const StepLedger &
       step_ledger() const

@@ -279,12 +279,14 @@ namespace pbx
        * Stop free nodes at the impactor face and the anvil (rigid,
        * frictionless planes) after the predictor of a step of length @p dt
        * in which the top moves from @p u_top_old to @p u_top_new (m).
-       * Returns the impactor's impulse on the specimen (N s/m).
+       * Returns the impactor's impulse on the specimen (N s/m). With
+       * @p only, just those local dofs (the ones contact has moved).
        */
       double
-      hold_at_supports(const double dt,
-                       const double u_top_old,
-                       const double u_top_new);
+      hold_at_supports(const double                     dt,
+                       const double                     u_top_old,
+                       const double                     u_top_new,
+                       const std::vector<unsigned int> *only = nullptr);
 
       /** Shorten (or restore) dt for the current deformation; throws
        * StepFailure when it has fallen below minimum_step_fraction of the
@@ -355,6 +357,8 @@ namespace pbx
       /** (local y dof, reference y) of the free y components of owned
        * nodes, which the support planes hold (hold_at_supports()). */
       std::vector<std::pair<unsigned int, double>> support_nodes;
+      /** The same by local dof (NaN where none). */
+      std::vector<double> support_y;
       /** Impulses of the impactor on the specimen besides m a - f of its
        * nodes (contact at its nodes, its face on other nodes) and the step,
        * (N s/m, s), of the last support_window steps: their mean force is
