@@ -1,6 +1,6 @@
 // The temperature field: set-up of the P1 numbering with identified periodic
 // vertices, the flat per-cell arrays, sources, explicit conduction and the
-// statistics for output (DESIGN.md section 6, doc/heat.md).
+// statistics for output (doc/heat.md).
 
 #include <pbx/heat/temperature_field.h>
 

@@ -29,8 +29,8 @@ namespace pbx
     NeoHookean::declare_parameters(dealii::ParameterHandler &prm,
                                    const std::string        &phase)
     {
-      // Binder: the instantaneous moduli of the Prony series (DESIGN.md 3);
-      // grain: HMX, E = 25.325 GPa, nu = 0.25.
+      // Binder: the instantaneous moduli of the Prony series
+      // (doc/viscoelastic.md); grain: HMX, E = 25.325 GPa, nu = 0.25.
       const bool binder = (phase == "Binder");
       prm.declare_entry("Bulk modulus",
                         binder ? "3.65e9" : "16.883e9",

@@ -18,7 +18,7 @@ namespace pbx
     {
       const std::string law_name = "viscoelastic";
 
-      // DESIGN.md section 3: Estane, 22 Prony terms at T0 = 292 K.
+      // doc/viscoelastic.md: Estane, 22 Prony terms at T0 = 292 K.
       const char *default_moduli =
         "4.1687e3, 7.4131e3, 1.5849e4, 3.8019e4, 6.7608e4, 8.9125e4, "
         "1.1561e5, 1.4223e5, 1.6218e5, 2.2182e5, 4.7534e5, 2.6182e6, "

@@ -1,8 +1,8 @@
 // The impact simulation: parameters, set-up and the explicit time loop.
 //
-// The loop follows DESIGN.md sections 7 and 10. deal.II builds the mesh, the
-// DG numbering and the ghost exchange; everything that happens once per step
-// runs on the flat arrays of FlatMesh:
+// The loop follows doc/theory.md (time integration and loading). deal.II
+// builds the mesh, the DG numbering and the ghost exchange; everything that
+// happens once per step runs on the flat arrays of FlatMesh:
 //
 //   v^{n+1/2} = v^n + dt/2 a^n                 (free dofs)
 //   u^{n+1}   = u^n + dt v^{n+1/2}             (prescribed dofs: exact u(t))

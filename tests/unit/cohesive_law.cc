@@ -1,4 +1,4 @@
-// The bilinear cohesive law (DESIGN.md section 4): a separation driven to
+// The bilinear cohesive law (doc/theory.md): a separation driven to
 // failure in mode I, mode II and mixed mode dissipates Phi0 (the work of the
 // tractions, integrated along the path, equals Phi0 and equals the law's
 // dissipated_energy); unloading returns along the secant to the origin;

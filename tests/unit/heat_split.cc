@@ -56,7 +56,7 @@ main()
             << defaults.hot_spot_thresholds.size() << "\n";
   check(defaults.mode == pbx::Heat::Mode::conduction &&
           defaults.conductivity[0] == 0.14 && defaults.conductivity[1] == 0.40,
-        "defaults of DESIGN.md section 6");
+        "defaults of doc/heat.md");
   prm.parse_input_from_string("subsection Heat\n set Mode = adiabatic\n"
                               " set Grain conductivity = 0.5\n"
                               " set Hot spot thresholds = 600, 350\nend\n");

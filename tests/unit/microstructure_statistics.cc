@@ -65,7 +65,7 @@ main()
       check(keys.size() >= 4 && keys[0] == "volume_fraction" &&
               keys[1] == "grain_count" && keys[2] == "diameter_mean" &&
               keys[3] == "diameter_sd",
-            "  csv starts with the DESIGN keys");
+            "  csv starts with the documented keys");
       check(relative_error(values["volume_fraction"], s.volume_fraction) <
                 1e-6 &&
               values["grain_count"] == s.grain_count &&

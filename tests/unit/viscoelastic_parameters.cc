@@ -1,4 +1,4 @@
-// Parameters of the viscoelastic law: the defaults of DESIGN.md section 3,
+// Parameters of the viscoelastic law: the defaults of doc/viscoelastic.md,
 // the moduli the solver asks for, the history size, and the validation of a
 // table given in the prm (positive values, equal lengths), with messages
 // naming the entry.
@@ -102,7 +102,7 @@ main()
                      p.C1 == 6.5 && p.C2 == 120. &&
                      p.reference_temperature == 292. &&
                      p.long_term_modulus == 0.,
-                   "defaults of DESIGN.md section 3");
+                   "defaults of doc/viscoelastic.md");
 
   // A table in any order is sorted by decreasing relaxation time.
   const auto  law2 = make_law("set Prony moduli = 1e6, 2e6, 3e6\n"

@@ -70,7 +70,7 @@ namespace pbx
     };
 
     /**
-     * The bilinear cohesive law of Zhai & Zhou (DESIGN.md section 4).
+     * The bilinear cohesive law of Zhai & Zhou (doc/theory.md).
      *
      * With a = Delta_n/Delta_nc and b = Delta_t/Delta_tc, the effective
      * separation is lambda = sqrt(a^2 + b^2) for Delta_n >= 0 and |b| for

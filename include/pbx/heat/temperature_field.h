@@ -22,7 +22,7 @@
 namespace pbx
 {
   /**
-   * The temperature field of DESIGN.md section 6 (paper eqs. 17-18) and its
+   * The temperature field (doc/heat.md; paper eqs. 17-18) and its
    * coupling to the mechanical time loop. See doc/heat.md.
    */
   namespace Heat

@@ -12,7 +12,7 @@ namespace pbx
   {
     /**
      * Finite-strain generalized Maxwell solid in Jaumann-rate (Kirchhoff)
-     * form, the Estane binder of DESIGN.md section 3 (paper eqs. 1-10), in
+     * form, the Estane binder of doc/viscoelastic.md (paper eqs. 1-10), in
      * plane strain (F_33 = 1).
      *
      * <h3>Kinematics of a step</h3>
@@ -147,7 +147,7 @@ namespace pbx
         bool fold = true;
       };
 
-      /** DESIGN.md section 3 values (22-term Prony series of Estane). */
+      /** doc/viscoelastic.md values (22-term Prony series of Estane). */
       static Parameters
       default_parameters();
 

@@ -15,9 +15,9 @@ namespace pbx
   {
     /**
      * The discontinuous-across-interfaces data structure of the time loop,
-     * built once from deal.II's mesh and DoF numbering (DESIGN.md section
-     * 10). Every index into a displacement-like vector is a *local* index of
-     * a LinearAlgebra::distributed::Vector (owned entries first, then
+     * built once from deal.II's mesh and DoF numbering (doc/theory.md).
+     * Every index into a displacement-like vector is a *local* index of a
+     * LinearAlgebra::distributed::Vector (owned entries first, then
      * ghosts), so the loops read and write plain arrays.
      *
      * A DG node is one vertex of one triangle; its x and y degrees of

@@ -50,7 +50,7 @@ namespace pbx
       parse_parameters(dealii::ParameterHandler &prm, const std::string &name);
     };
 
-    /** Loading of DESIGN.md section 7 (subsection "Loading"). */
+    /** Loading (subsection "Loading", doc/theory.md). */
     struct Loading
     {
       bool   confined            = true;
@@ -88,7 +88,7 @@ namespace pbx
       }
     };
 
-    /** The energy ledger (J/m), column names of DESIGN.md section 9. */
+    /** The energy ledger (J/m), named as the columns of energy.csv. */
     struct Energies
     {
       double                external_work        = 0;
