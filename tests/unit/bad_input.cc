@@ -1,0 +1,72 @@
+// Bad input stops before anything is computed, with a message that names
+// the entry: an unknown entry (a misspelt name), a negative element size, an
+// unknown bulk law, and a time step above the stable bound (refused with the
+// bound). Each error is caught and its message checked, so a crash or a run
+// that goes ahead fails the test.
+
+#include <exception>
+#include <string>
+
+#include "../simulation_helper.h"
+#include "../tests.h"
+
+using pbx_tests::check;
+
+namespace
+{
+  /** The error building and setting up a scene from @p text, flattened to
+   * one line, or "" if there was none. */
+  std::string
+  error_of(const std::string &text)
+  {
+    try
+      {
+        pbx_tests::SimulationFromText s(text);
+      }
+    catch (const std::exception &e)
+      {
+        std::string flat;
+        for (const char c : std::string(e.what()))
+          flat += c == '\n' ? ' ' : c;
+        return flat;
+      }
+    return "";
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  struct Case
+  {
+    std::string              name, text;
+    std::vector<std::string> expected; // in the message
+  };
+  const Case cases[] = {
+    {"unknown entry",
+     "subsection Geometry\n set Side lenght = 3e-3\nend\n",
+     {"Side lenght"}},
+    {"negative element size",
+     "subsection Geometry\n set Element size = -30e-6\nend\n",
+     {"Element size", "-30e-6"}},
+    {"unknown bulk law",
+     "subsection Grain\n set Bulk law = linear elastic\nend\n",
+     {"Bulk law", "linear elastic"}},
+    {"time step above the stable bound",
+     "subsection Geometry\n set Side length = 0.3e-3\n"
+     " set Element size = 30e-6\nend\n"
+     "subsection Microstructure\n set Type = uniform\nend\n"
+     "subsection Time\n set Time step = 2e-9\nend\n"
+     "subsection Output\n set Test mode = true\nend\n",
+     {"Time/Time step = 2e-09 s exceeds the stable step", "6.64892e-10 s"}}};
+  for (const Case &c : cases)
+    {
+      const std::string message = error_of(c.text);
+      bool              named   = !message.empty();
+      for (const std::string &part : c.expected)
+        named = named && message.find(part) != std::string::npos;
+      check(named, c.name + ": refused, the message names it", message);
+    }
+  return pbx_tests::exit_code();
+}
