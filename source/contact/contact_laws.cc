@@ -44,11 +44,19 @@ namespace pbx
         "(dimensionless).");
       prm.declare_entry(
         "Sweeps",
-        "8",
+        "16",
         dealii::Patterns::Integer(1, 50),
-        "Jacobi sweeps of the impulse corrector per step; contacts that "
-        "share a node converge towards the coupled solution with each sweep "
-        "(a penetration left over is removed in later steps).");
+        "Largest number of Jacobi sweeps of the impulse corrector per step; "
+        "contacts that share a node converge towards the coupled solution "
+        "with each sweep, starting from the impulses of the last step (what "
+        "the sweeps leave is held, not pushed out, in later steps).");
+      prm.declare_entry(
+        "Tolerance",
+        "0.05",
+        dealii::Patterns::Double(1e-8, 1),
+        "The sweeps of a step stop when no contact velocity changed by more "
+        "than this fraction of the largest approach velocity the step "
+        "corrects (dimensionless).");
       for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
         {
           prm.enter_subsection(subsection_names[t]);
@@ -70,6 +78,7 @@ namespace pbx
       search_margin = prm.get_double("Search margin");
       release_slip  = prm.get_double("Release slip");
       sweeps        = prm.get_integer("Sweeps");
+      tolerance     = prm.get_double("Tolerance");
       for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
         {
           prm.enter_subsection(subsection_names[t]);
@@ -83,11 +92,13 @@ namespace pbx
                              const bool                   enabled,
                              const double                 search_margin,
                              const double                 release_slip,
-                             const unsigned int           sweeps)
+                             const unsigned int           sweeps,
+                             const double                 tolerance)
       : enabled(enabled)
       , search_margin(search_margin)
       , release_slip(release_slip)
       , sweeps(sweeps)
+      , tolerance(tolerance)
       , mu(friction_coefficients)
     {
       for (const double m : mu)
@@ -96,6 +107,9 @@ namespace pbx
                       "Contact: the friction coefficient must be >= 0."));
       AssertThrow(sweeps >= 1,
                   dealii::ExcMessage("Contact: at least one sweep."));
+      AssertThrow(tolerance > 0 && tolerance <= 1,
+                  dealii::ExcMessage(
+                    "Contact: the sweep tolerance must be in (0, 1]."));
     }
   } // namespace Contact
 } // namespace pbx

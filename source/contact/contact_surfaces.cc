@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 
 namespace pbx
 {
@@ -415,28 +416,95 @@ namespace pbx
                                        const StepState &state,
                                        const double     held)
     {
+      const double *u    = state.displacement->begin();
       const double *v    = state.velocity->begin();
       const double *f    = state.force->begin();
       const double *minv = state.inverse_mass->begin();
       const double  dt   = state.time_step;
-      c.wn_before = c.wt_before = c.wn_old = c.wt_old = 0;
+      c.wn_before = c.wn_old = c.wt_old = 0;
       for (unsigned int i = 0; i < c.n_nodes; ++i)
         {
-          const unsigned int dx = c.dofs[i][0], dy = c.dofs[i][1];
+          const unsigned int dx = c.node[i][0], dy = c.node[i][1];
           const double       vx = v[dx], vy = v[dy];
           // v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n
           const double ox = vx - dt * f[dx] * minv[dx];
           const double oy = vy - dt * f[dy] * minv[dy];
-          c.wn_before += c.cn[i] * (c.nx * vx + c.ny * vy);
-          c.wt_before += c.ct[i] * (c.tx * vx + c.ty * vy);
-          c.wn_old += c.cn[i] * (c.nx * ox + c.ny * oy);
-          c.wt_old += c.ct[i] * (c.tx * ox + c.ty * oy);
-          touched.push_back(dx);
-          touched.push_back(dy);
+          c.wn_before += c.w[i] * (c.nx * vx + c.ny * vy);
+          c.wn_old += c.w[i] * (c.nx * ox + c.ny * oy);
+          c.wt_old += c.w[i] * (c.tx * ox + c.ty * oy);
+          // S of the diagonals: |B| (normal and tangential) at the dof
+          const double weight = std::abs(c.w[i]);
+          const double b[2]   = {weight * (std::abs(c.nx) + std::abs(c.tx)),
+                                 weight * (std::abs(c.ny) + std::abs(c.ty))};
+          for (unsigned int k = 0; k < 2; ++k)
+            {
+              const unsigned int d    = c.node[i][k];
+              unsigned int      &slot = touched_slot[d];
+              if (slot == invalid)
+                {
+                  slot = touched.size();
+                  touched.push_back(d);
+                  slot_velocity.push_back(v[d]);
+                  slot_position.push_back(u[d]);
+                  slot_inverse_mass.push_back(minv[d]);
+                  slot_impulse.push_back(0.);
+                  slot_guess.push_back(0.);
+                }
+              slot_impulse[slot] += b[k];
+              c.node[i][k] = slot;
+            }
         }
       // g(u* + dt dv) = g* + dt B.dv >= held
       c.required = c.wn_before + (held - c.gap) / dt;
-      constraints.push_back(c);
+      start_from_kept(c, dt);
+      if (c.jn != 0.)
+        add_impulse(slot_guess, c, c.jn, c.jt);
+    }
+
+    void
+    ContactSurfaces::start_from_kept(Constraint &c, const double dt) const
+    {
+      const std::array<double, 2> *kept = nullptr;
+      if (c.source < slave_source)
+        {
+          if (c.source < pair_impulses.size())
+            kept = &pair_impulses[c.source];
+        }
+      else
+        {
+          const unsigned int s = c.source - slave_source;
+          if (s < slave_impulses.size() &&
+              slave_impulse_master[s] == slaves[s].master)
+            kept = &slave_impulses[s];
+        }
+      if (kept == nullptr || impulse_step <= 0)
+        return;
+      // a steady contact force takes the same impulse per unit time
+      const double scale = dt / impulse_step;
+      c.jn               = scale * (*kept)[0];
+      c.jt               = scale * (*kept)[1];
+    }
+
+    void
+    ContactSurfaces::keep_impulses(const double dt)
+    {
+      for (auto &k : pair_impulses)
+        k = {{0., 0.}};
+      for (auto &k : slave_impulses)
+        k = {{0., 0.}};
+      pair_impulses.resize(pair_flags.size(), {{0., 0.}});
+      slave_impulses.resize(slaves.size(), {{0., 0.}});
+      slave_impulse_master.resize(slaves.size(), invalid);
+      for (const Constraint &c : constraints)
+        if (c.source < slave_source)
+          pair_impulses[c.source] = {{c.jn, c.jt}};
+        else
+          {
+            const unsigned int s    = c.source - slave_source;
+            slave_impulses[s]       = {{c.jn, c.jt}};
+            slave_impulse_master[s] = slaves[s].master;
+          }
+      impulse_step = dt;
     }
 
     void
@@ -453,25 +521,21 @@ namespace pbx
               ((flags[0] & released_flag) && (flags[1] & released_flag)))
             continue;
           const unsigned int *d = &pair_dofs[8 * r];
-          // The face at the predicted positions and at the start of the step
-          // (u^n = u* - dt v^{n+1/2}), on a local copy of its eight dofs.
+          // The face at the predicted positions, and where a pair
+          // penetrates at the start of the step (u^n = u* - dt v^{n+1/2}),
+          // on a local copy of its eight dofs.
+          const Cohesive::FaceFrame     frame(u, d, &pair_tangent[2 * r]);
           static constexpr unsigned int local[8] = {0, 1, 2, 3, 4, 5, 6, 7};
           double                        u_old[8];
-          for (unsigned int i = 0; i < 8; ++i)
-            u_old[i] = u[d[i]] - dt * v[d[i]];
-          const Cohesive::FaceFrame frame(u, d, &pair_tangent[2 * r]);
-          const Cohesive::FaceFrame frame_old(u_old,
-                                              local,
-                                              &pair_tangent[2 * r]);
-          const double              length = 2 * pair_weight[r];
-          const unsigned int        type   = pair_type[r];
+          std::optional<Cohesive::FaceFrame> frame_old;
+          const double                       length = 2 * pair_weight[r];
+          const unsigned int                 type   = pair_type[r];
           for (unsigned int pair = 0; pair < 2; ++pair)
             {
               if (!(flags[pair] & failed_flag) || (flags[pair] & released_flag))
                 continue;
-              double dn, dt_, dn_old, dt_old;
+              double dn, dt_;
               frame.separation(u, d, pair, dn, dt_);
-              frame_old.separation(u_old, local, pair, dn_old, dt_old);
               if (dn * dn + dt_ * dt_ > release * release * length * length ||
                   frame.inv_length * length > 2.)
                 {
@@ -484,6 +548,16 @@ namespace pbx
                 }
               if (flags[pair] & ghost_flag)
                 continue; // the pair is its face's process's
+              if (dn >= 0.)
+                continue; // open: nothing to hold
+              if (!frame_old)
+                {
+                  for (unsigned int i = 0; i < 8; ++i)
+                    u_old[i] = u[d[i]] - dt * v[d[i]];
+                  frame_old.emplace(u_old, local, &pair_tangent[2 * r]);
+                }
+              double dn_old, dt_old;
+              frame_old->separation(u_old, local, pair, dn_old, dt_old);
               // A penetration the pair starts the step with (it failed in
               // compression) is held, not pushed out.
               const double held = std::min(0., dn_old);
@@ -494,16 +568,15 @@ namespace pbx
               // two pairs of the face through the turn of its mid-surface:
               // the corrector then turns the face to open one pair, which
               // the bulk undoes every step.)
-              Constraint c;
-              c.n_nodes = 2;
+              Constraint &c = constraints.emplace_back();
+              c.n_nodes     = 2;
               for (unsigned int side = 0; side < 2; ++side)
                 {
                   const unsigned int node = 2 * pair + side; // minus, plus
-                  c.dofs[side][0]         = d[2 * node];
-                  c.dofs[side][1]         = d[2 * node + 1];
-                  c.cn[side] = c.ct[side] = side == 0 ? -1. : 1.;
+                  c.node[side][0]         = d[2 * node];
+                  c.node[side][1]         = d[2 * node + 1];
+                  c.w[side]               = side == 0 ? -1. : 1.;
                   c.side[side]            = side;
-                  c.share[side]           = 1;
                 }
               c.nx       = frame.nx;
               c.ny       = frame.ny;
@@ -514,6 +587,7 @@ namespace pbx
               c.type     = type;
               c.phase[0] = pair_phase[2 * r];
               c.phase[1] = pair_phase[2 * r + 1];
+              c.source   = 2 * r + pair;
               finish_constraint(c, state, held);
               ++n_closed_pairs;
             }
@@ -616,34 +690,33 @@ namespace pbx
           if (best_gap >= held)
             continue;
 
-          Constraint   c;
+          Constraint  &c          = constraints.emplace_back();
           const double l          = std::sqrt(bex * bex + bey * bey);
           c.tx                    = bex / l;
           c.ty                    = bey / l;
           c.nx                    = c.ty; // outward normal of the segment
           c.ny                    = -c.tx;
           c.n_nodes               = 3;
-          c.dofs[0][0]            = sl.dofs[0];
-          c.dofs[0][1]            = sl.dofs[1];
-          c.dofs[1][0]            = m.dofs[0];
-          c.dofs[1][1]            = m.dofs[1];
-          c.dofs[2][0]            = m.dofs[2];
-          c.dofs[2][1]            = m.dofs[3];
+          c.node[0][0]            = sl.dofs[0];
+          c.node[0][1]            = sl.dofs[1];
+          c.node[1][0]            = m.dofs[0];
+          c.node[1][1]            = m.dofs[1];
+          c.node[2][0]            = m.dofs[2];
+          c.node[2][1]            = m.dofs[3];
           const double weights[3] = {1., -(1 - xi), -xi};
           for (unsigned int i = 0; i < 3; ++i)
             {
-              c.cn[i]    = weights[i];
-              c.ct[i]    = weights[i];
-              c.side[i]  = i > 0;
-              c.share[i] = std::abs(weights[i]);
+              c.w[i]    = weights[i];
+              c.side[i] = i > 0;
             }
           c.gap      = best_gap;
           c.type     = Cohesive::interface_type(sl.phase, m.phase);
           c.mu       = laws.friction_coefficient(c.type);
           c.phase[0] = sl.phase;
           c.phase[1] = m.phase;
+          c.source   = slave_source + s;
+          sl.master  = best;
           finish_constraint(c, state, held);
-          sl.master = best;
           ++n_closed_slaves;
         }
     }
@@ -675,35 +748,133 @@ namespace pbx
             }
     }
 
+    template <typename Untouched>
+    void
+    ContactSurfaces::sum_shared(std::vector<double> &values,
+                                Vector              &scratch,
+                                const bool           to_ghosts,
+                                const Untouched     &untouched)
+    {
+      const auto &partitioner = *scratch.get_partitioner();
+      if (partitioner.n_mpi_processes() == 1)
+        return;
+      const std::size_t n_owned = scratch.locally_owned_size();
+      for (unsigned int k = 0; k < touched.size(); ++k)
+        if (touched[k] >= n_owned)
+          scratch.local_element(touched[k]) = values[k];
+      scratch.compress(dealii::VectorOperation::add);
+      // An owned entry may be a ghost of several processes: it is read once
+      // (and zeroed), then the totals are sent back if asked.
+      shared_totals.clear();
+      for (const auto &range : partitioner.import_indices())
+        for (unsigned int i = range.first; i < range.second; ++i)
+          {
+            const double x = scratch.local_element(i);
+            if (x == 0.)
+              continue;
+            scratch.local_element(i) = 0;
+            const unsigned int k     = touched_slot[i];
+            if (k != invalid)
+              values[k] += x;
+            else
+              {
+                untouched(i, x);
+                shared_totals.emplace_back(i, x);
+              }
+          }
+      if (!to_ghosts)
+        return;
+      for (const auto &range : partitioner.import_indices())
+        for (unsigned int i = range.first; i < range.second; ++i)
+          if (touched_slot[i] != invalid)
+            scratch.local_element(i) = values[touched_slot[i]];
+      for (const auto &[i, x] : shared_totals)
+        scratch.local_element(i) = x;
+      scratch.update_ghost_values();
+      for (unsigned int k = 0; k < touched.size(); ++k)
+        if (touched[k] >= n_owned)
+          values[k] = scratch.local_element(touched[k]);
+      scratch.zero_out_ghost_values();
+      for (const auto &range : partitioner.import_indices())
+        for (unsigned int i = range.first; i < range.second; ++i)
+          scratch.local_element(i) = 0;
+    }
+
     void
     ContactSurfaces::apply_impulses(const StepState &state, Vector &scratch)
     {
-      scratch.compress(dealii::VectorOperation::add);
       double           *u       = state.displacement->begin();
       double           *v       = state.velocity->begin();
       const double     *minv    = state.inverse_mass->begin();
       const double      dt      = state.time_step;
       const std::size_t n_owned = scratch.locally_owned_size();
-      const auto        apply   = [&](const std::size_t i) {
-        const double impulse = scratch.local_element(i);
-        if (impulse == 0.)
-          return;
-        if (minv[i] == 0.) // a prescribed component: the support takes it
+      const auto        apply   = [&](const unsigned int i,
+                             const double       impulse,
+                             const double       inverse_mass) {
+        if (inverse_mass == 0.) // a prescribed component: the support takes it
           ledger.boundary_impulses.emplace_back(i, impulse);
-        const double dv = impulse * minv[i];
+        const double dv = impulse * inverse_mass;
         v[i] += dv;
         u[i] += dt * dv;
-        scratch.local_element(i) = 0;
+        return dv;
       };
-      for (const unsigned int d : touched)
-        if (d < n_owned)
-          apply(d);
       // Owned entries that other processes hold as ghosts may have received
-      // impulses from their constraints.
-      for (const auto &range : scratch.get_partitioner()->import_indices())
-        for (std::size_t i = range.first; i < range.second; ++i)
-          apply(i);
-      state.velocity->update_ghost_values();
+      // impulses from their constraints, also where this process has none.
+      sum_shared(slot_impulse,
+                 scratch,
+                 false,
+                 [&](const unsigned int i, const double impulse) {
+                   largest_motion =
+                     std::max(largest_motion,
+                              dt * std::abs(apply(i, impulse, minv[i])));
+                 });
+      // The slots first; on one process the vectors are written once at
+      // the end (write_slots()), in parallel at once, for the ghost exchange.
+      const bool shared  = scratch.get_partitioner()->n_mpi_processes() > 1;
+      double     largest = 0;
+      for (unsigned int k = 0; k < touched.size(); ++k)
+        {
+          const double impulse = slot_impulse[k];
+          if (impulse == 0.)
+            continue;
+          slot_impulse[k]      = 0;
+          const unsigned int i = touched[k];
+          if (i >= n_owned)
+            continue;                     // its owner applies it
+          if (slot_inverse_mass[k] == 0.) // a prescribed component
+            ledger.boundary_impulses.emplace_back(i, impulse);
+          const double dv = impulse * slot_inverse_mass[k];
+          slot_velocity[k] += dv;
+          slot_position[k] += dt * dv;
+          largest = std::max(largest, std::abs(dv));
+          if (shared)
+            {
+              v[i] = slot_velocity[k];
+              u[i] = slot_position[k];
+            }
+        }
+      largest_motion += dt * largest;
+      if (shared)
+        {
+          state.velocity->update_ghost_values();
+          for (unsigned int k = 0; k < touched.size(); ++k)
+            if (touched[k] >= n_owned)
+              slot_velocity[k] = v[touched[k]];
+        }
+    }
+
+    void
+    ContactSurfaces::write_slots(const StepState &state) const
+    {
+      double           *u       = state.displacement->begin();
+      double           *v       = state.velocity->begin();
+      const std::size_t n_owned = state.displacement->locally_owned_size();
+      for (unsigned int k = 0; k < touched.size(); ++k)
+        if (touched[k] < n_owned)
+          {
+            v[touched[k]] = slot_velocity[k];
+            u[touched[k]] = slot_position[k];
+          }
     }
 
     void
@@ -711,9 +882,20 @@ namespace pbx
     {
       ledger = StepLedger();
       constraints.clear();
+      for (const unsigned int d : touched)
+        touched_slot[d] = invalid;
       touched.clear();
+      slot_velocity.clear();
+      slot_position.clear();
+      slot_inverse_mass.clear();
+      slot_impulse.clear();
+      slot_guess.clear();
+      touched_slot.resize(scratch.locally_owned_size() +
+                            scratch.get_partitioner()->n_ghost_indices(),
+                          invalid);
       n_closed_pairs = n_active_slaves = n_closed_slaves = 0;
       max_penetration                                    = 0;
+      largest_motion                                     = 0;
       if (heat_wanted)
         node_heat.clear();
 
@@ -732,63 +914,54 @@ namespace pbx
           collect_slave_constraints(state);
         }
       state.force->zero_out_ghost_values();
-      if (dealii::Utilities::MPI::sum(static_cast<unsigned int>(
-                                        constraints.size()),
-                                      comm) == 0)
+      // The largest correction asked for: the scale of the sweeps'
+      // tolerance, and zero if there is nothing to correct anywhere.
+      double approach = 0;
+      for (const Constraint &c : constraints)
+        approach = std::max(approach, c.required - c.wn_before);
+      approach = dealii::Utilities::MPI::max(approach, comm);
+      n_sweeps = 0;
+      if (approach == 0.)
         return;
 
-      // Each dof once (a node is in several constraints).
-      std::sort(touched.begin(), touched.end());
-      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-
-      // Diagonals: S = sum over the constraints at a dof of |B| (normal and
-      // tangential), summed over the processes that see the dof.
-      for (const Constraint &c : constraints)
-        for (unsigned int i = 0; i < c.n_nodes; ++i)
-          {
-            scratch.local_element(c.dofs[i][0]) +=
-              std::abs(c.cn[i] * c.nx) + std::abs(c.ct[i] * c.tx);
-            scratch.local_element(c.dofs[i][1]) +=
-              std::abs(c.cn[i] * c.ny) + std::abs(c.ct[i] * c.ty);
-          }
-      scratch.compress(dealii::VectorOperation::add);
-      scratch.update_ghost_values();
-      const double *minv = state.inverse_mass->begin();
+      // Diagonals, from S = sum over the constraints at a dof of |B| (added
+      // up in finish_constraint()), summed over the processes that see the
+      // dof.
+      std::vector<double> &sum = slot_impulse; // free until the sweeps
+      sum_shared(sum, scratch, true, [](const unsigned int, const double) {});
       for (Constraint &c : constraints)
         {
           c.diagonal_n = c.diagonal_t = 0;
           for (unsigned int i = 0; i < c.n_nodes; ++i)
             {
-              const unsigned int dx = c.dofs[i][0], dy = c.dofs[i][1];
-              const double       sx = scratch.local_element(dx) * minv[dx];
-              const double       sy = scratch.local_element(dy) * minv[dy];
+              const unsigned int kx = c.node[i][0], ky = c.node[i][1];
+              const double       sx     = sum[kx] * slot_inverse_mass[kx];
+              const double       sy     = sum[ky] * slot_inverse_mass[ky];
+              const double       weight = std::abs(c.w[i]);
               c.diagonal_n +=
-                std::abs(c.cn[i] * c.nx) * sx + std::abs(c.cn[i] * c.ny) * sy;
+                weight * (std::abs(c.nx) * sx + std::abs(c.ny) * sy);
               c.diagonal_t +=
-                std::abs(c.ct[i] * c.tx) * sx + std::abs(c.ct[i] * c.ty) * sy;
+                weight * (std::abs(c.tx) * sx + std::abs(c.ty) * sy);
             }
         }
-      scratch.zero_out_ghost_values();
-      for (const unsigned int d : touched)
-        if (d < scratch.locally_owned_size())
-          scratch.local_element(d) = 0;
-      for (const auto &range : scratch.get_partitioner()->import_indices())
-        for (std::size_t i = range.first; i < range.second; ++i)
-          scratch.local_element(i) = 0;
+      // the first guess (added up in finish_constraint()) is applied first
+      slot_impulse.swap(slot_guess);
+      apply_impulses(state, scratch);
 
       // Projected Jacobi sweeps: J_n >= 0 towards B.v >= required, then
       // Coulomb |J_t| <= mu J_n against the tangential velocity.
-      const double *v = state.velocity->begin();
+      const double *v = slot_velocity.data();
       for (unsigned int sweep = 0; sweep < laws.sweeps; ++sweep)
         {
+          double change = 0;
           for (Constraint &c : constraints)
             {
               double wn = 0, wt = 0;
               for (unsigned int i = 0; i < c.n_nodes; ++i)
                 {
-                  const double vx = v[c.dofs[i][0]], vy = v[c.dofs[i][1]];
-                  wn += c.cn[i] * (c.nx * vx + c.ny * vy);
-                  wt += c.ct[i] * (c.tx * vx + c.ty * vy);
+                  const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
+                  wn += c.w[i] * (c.nx * vx + c.ny * vy);
+                  wt += c.w[i] * (c.tx * vx + c.ty * vy);
                 }
               double djn = 0, djt = 0;
               if (c.diagonal_n > 0)
@@ -804,16 +977,19 @@ namespace pbx
                   djt  = jt - c.jt;
                   c.jt = jt;
                 }
-              for (unsigned int i = 0; i < c.n_nodes; ++i)
-                {
-                  scratch.local_element(c.dofs[i][0]) +=
-                    c.cn[i] * djn * c.nx + c.ct[i] * djt * c.tx;
-                  scratch.local_element(c.dofs[i][1]) +=
-                    c.cn[i] * djn * c.ny + c.ct[i] * djt * c.ty;
-                }
+              change = std::max(change,
+                                std::max(std::abs(djn) * c.diagonal_n,
+                                         std::abs(djt) * c.diagonal_t));
+              add_impulse(slot_impulse, c, djn, djt);
             }
           apply_impulses(state, scratch);
+          ++n_sweeps;
+          if (dealii::Utilities::MPI::max(change, comm) <=
+              laws.tolerance * approach)
+            break;
         }
+      write_slots(state);
+      keep_impulses(state.time_step);
       state.displacement->update_ghost_values();
 
       // Work of the impulses, J.(v^{n+1/2,+} + v^{n-1/2,+})/2: friction
@@ -824,9 +1000,9 @@ namespace pbx
           double wn = 0, wt = 0;
           for (unsigned int i = 0; i < c.n_nodes; ++i)
             {
-              const double vx = v[c.dofs[i][0]], vy = v[c.dofs[i][1]];
-              wn += c.cn[i] * (c.nx * vx + c.ny * vy);
-              wt += c.ct[i] * (c.tx * vx + c.ty * vy);
+              const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
+              wn += c.w[i] * (c.nx * vx + c.ny * vy);
+              wt += c.w[i] * (c.tx * vx + c.ty * vy);
             }
           ledger.normal_loss -= 0.5 * c.jn * (wn + c.wn_old);
           const double heat      = -0.5 * c.jt * (wt + c.wt_old);
@@ -841,8 +1017,9 @@ namespace pbx
               double h[2];
               partition.split(heat, c.phase[0], c.phase[1], h[0], h[1]);
               for (unsigned int i = 0; i < c.n_nodes; ++i)
-                if (c.share[i] > 0)
-                  add_heat(c.dofs[i][0], c.share[i] * h[c.side[i]]);
+                if (c.w[i] != 0.)
+                  add_heat(touched[c.node[i][0]],
+                           std::abs(c.w[i]) * h[c.side[i]]);
             }
         }
     }

@@ -677,6 +677,7 @@ namespace pbx
               state.force        = &force;
               state.inverse_mass = &contact_inverse_mass;
               contact->correct(state, contact_scratch);
+              contact_sweeps += contact->last_sweeps();
               const auto &ledger = contact->step_ledger();
               // what the contact pushed on the top nodes the impactor
               // pushes back
@@ -696,7 +697,8 @@ namespace pbx
                 hold_at_supports(dt,
                                  loading.displacement(current_time),
                                  u_top,
-                                 &contact->touched_dofs());
+                                 &contact->touched_dofs(),
+                                 contact->largest_correction());
               displacement.update_ghost_values();
             }
           contact_seconds += std::chrono::duration<double>(
@@ -754,7 +756,8 @@ namespace pbx
     Simulation::hold_at_supports(const double                     dt,
                                  const double                     u_top_old,
                                  const double                     u_top_new,
-                                 const std::vector<unsigned int> *only)
+                                 const std::vector<unsigned int> *only,
+                                 const double                     reach)
     {
       // The impactor face y = L + u_top(t) and the anvil y = 0 are rigid,
       // frictionless planes. A free node that the predictor carried through
@@ -792,9 +795,25 @@ namespace pbx
         if (at_top)
           impulse_top += J;
       };
+      // A node farther than the band from both planes after the first pass
+      // cannot be carried through one by a later correction shorter than
+      // the band: then only the nodes within it are checked again.
+      const double band = geometry.element_size;
       if (only == nullptr)
-        for (const auto &[i, Y] : support_nodes)
-          hold(i, Y);
+        {
+          near_support.clear();
+          for (unsigned int k = 0; k < support_nodes.size(); ++k)
+            {
+              const auto &[i, Y] = support_nodes[k];
+              hold(i, Y);
+              const double y = Y + u[i];
+              if (y < band || top_new - y < band)
+                near_support.push_back(k);
+            }
+        }
+      else if (reach <= band)
+        for (const unsigned int k : near_support)
+          hold(support_nodes[k].first, support_nodes[k].second);
       else
         for (const unsigned int i : *only)
           if (i < support_y.size() && !std::isnan(support_y[i]))

@@ -547,6 +547,8 @@ namespace pbx
         << "contact_closed_pairs: " << contact_counts[1] << "\n"
         << "contact_closed_nodes: " << contact_counts[2] << "\n"
         << "contact_max_penetration: " << max_penetration << "\n"
+        << "contact_sweeps_per_step: "
+        << static_cast<double>(contact_sweeps) / std::max(1u, n_steps) << "\n"
         << "energy_residual_relative: " << residual_relative << "\n"
         << "steps: " << n_steps << "\n"
         << "time_step: " << step_control.initial_step() << "\n"

@@ -36,7 +36,7 @@ main(int argc, char **argv)
   const double       h = 30e-6, mu = 0.5;
   const double       m = 1e-7, q = 1., p = 2 * mu * q, dt = 1e-9;
   const Strip        strip(n, h, pbx::Cohesive::grain);
-  const ContactLaws  laws(std::array<double, 3>{{mu, mu, mu}});
+  const ContactLaws  laws = laws_with(mu);
 
   ContactSurfaces contact(laws, strip.view);
   Dynamics        run(contact, upper_block_masses(n, m), dt);

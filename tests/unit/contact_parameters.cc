@@ -1,8 +1,8 @@
 // Contact module: parameters. The subsection "Contact" declares Enabled,
-// the search margin, the release slip, the Jacobi sweeps of the corrector
-// and, per interface type, the Coulomb coefficient mu; the defaults are
-// read, explicit values are read per type, and out-of-range or malformed
-// values are rejected with an error.
+// the search margin, the release slip, the Jacobi sweeps of the corrector and
+// their tolerance and, per interface type, the Coulomb coefficient mu; the
+// defaults are read, explicit values are read per type, and out-of-range or
+// malformed values are rejected with an error.
 
 #include <pbx/contact/contact_laws.h>
 
@@ -65,21 +65,26 @@ main()
               Cohesive::type_name(t) + ": default mu = 0.5");
       }
     std::cout << "search margin " << laws.search_margin << ", release slip "
-              << laws.release_slip << ", sweeps " << laws.sweeps << "\n";
+              << laws.release_slip << ", sweeps " << laws.sweeps
+              << ", tolerance " << laws.tolerance << "\n";
     check(laws.enabled && laws.search_margin == 0.25 &&
-            laws.release_slip == 0.5 && laws.sweeps == 8,
-          "defaults: enabled, margin 0.25 h, release 0.5, 8 sweeps");
+            laws.release_slip == 0.5 && laws.sweeps == 16 &&
+            laws.tolerance == 0.05,
+          "defaults: enabled, margin 0.25 h, release 0.5, at most 16 sweeps "
+          "to 5 %");
   }
   prm.enter_subsection("Contact");
   prm.set("Enabled", false);
   prm.set("Sweeps", "20");
+  prm.set("Tolerance", "0.001");
   prm.enter_subsection("Matrix");
   prm.set("Friction coefficient", "0.2");
   prm.leave_subsection();
   prm.leave_subsection();
   {
     const Contact::ContactLaws laws(prm);
-    check(!laws.enabled && laws.sweeps == 20, "Enabled and Sweeps read");
+    check(!laws.enabled && laws.sweeps == 20 && laws.tolerance == 0.001,
+          "Enabled, Sweeps and Tolerance read");
     check(laws.friction_coefficient(Cohesive::matrix) == 0.2 &&
             laws.friction_coefficient(Cohesive::grain) == 0.5,
           "mu read per type");
@@ -89,6 +94,7 @@ main()
   check(rejected(prm, "Grain", "Friction coefficient", "rough"),
         "malformed mu rejected");
   check(rejected(prm, "", "Sweeps", "0"), "zero sweeps rejected");
+  check(rejected(prm, "", "Tolerance", "0"), "zero tolerance rejected");
   check(rejected(prm, "", "Search margin", "2"),
         "search margin above one element rejected");
   bool thrown = false;

@@ -31,7 +31,7 @@ main(int argc, char **argv)
   const unsigned int n = 3;
   const double       h = 30e-6, mu = 0.5, m = 1e-7, q = 1., dt = 1e-9;
   const Strip        strip(n, h, pbx::Cohesive::grain);
-  const ContactLaws  laws(std::array<double, 3>{{mu, mu, mu}});
+  const ContactLaws  laws = laws_with(mu);
 
   for (const double offset : {0., 0.6 * h})
     for (const double ratio : {0.8, 1.2})
@@ -75,7 +75,7 @@ main(int argc, char **argv)
                   << (ratio < 1 ? 0. :
                                   rounded(run.friction / (2 * n * mu * q *
                                                           (run.u[2] - offset)),
-                                          3))
+                                          4))
                   << "\n";
         if (ratio < 1)
           {

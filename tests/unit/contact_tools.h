@@ -17,6 +17,22 @@ namespace contact_tests
   using namespace pbx::Contact;
 
   /**
+   * Coulomb coefficient @p mu on every interface type, with the sweeps of
+   * the corrector run to round-off (at most 50), for the comparisons with
+   * exact answers; with @p converged false, the default stopping rule.
+   */
+  inline ContactLaws
+  laws_with(const double mu, const bool converged = true)
+  {
+    return ContactLaws(std::array<double, 3>{{mu, mu, mu}},
+                       true,
+                       0.25,
+                       0.5,
+                       converged ? 50 : ContactLaws::default_sweeps,
+                       converged ? 1e-12 : ContactLaws::default_tolerance);
+  }
+
+  /**
    * n horizontal faces of length h along y = 0 of a periodic strip of
    * length n h; face k owns the dofs 8k .. 8k+7 in the FlatMesh order
    * (a-, a+, b-, b+). The minus side is below.

@@ -33,7 +33,11 @@ namespace pbx
                            const bool                   enabled       = true,
                            const double                 search_margin = 0.25,
                            const double                 release_slip  = 0.5,
-                           const unsigned int           sweeps        = 8);
+                           const unsigned int           sweeps = default_sweeps,
+                           const double tolerance = default_tolerance);
+
+      static constexpr unsigned int default_sweeps    = 16;
+      static constexpr double       default_tolerance = 0.05;
 
       /** Coulomb coefficient mu of interface type @p type. */
       double
@@ -60,8 +64,15 @@ namespace pbx
        */
       double release_slip = 0.5;
 
-      /** Jacobi sweeps of the impulse corrector per step. */
-      unsigned int sweeps = 4;
+      /** Largest number of Jacobi sweeps of the impulse corrector per
+       * step. */
+      unsigned int sweeps = default_sweeps;
+
+      /**
+       * The sweeps of a step stop when no velocity changed by more than
+       * this fraction of the largest approach velocity the step corrects.
+       */
+      double tolerance = default_tolerance;
 
     private:
       std::array<double, Cohesive::n_interface_types> mu = {{0.5, 0.5, 0.5}};

@@ -148,7 +148,14 @@ namespace pbx
      * each constraint uses the diagonal D = sum_i |B_i| S_i / m_i with
      * S_i = sum over the constraints at node i of |B_i| (mass splitting),
      * so a sweep never overshoots; each sweep is one exchange of ghost
-     * contributions, and the result does not depend on the partition.
+     * contributions, and the result does not depend on the partition. A
+     * contact found again (the same node pair, or the same slave on the
+     * same segment) starts from the impulses it took in the last step,
+     * scaled by the ratio of the steps; the sweeps stop when no velocity
+     * changed by more than ContactLaws::tolerance times the largest
+     * approach velocity of the step, or after ContactLaws::sweeps. The
+     * sweeps work on copies of the velocities of the touched dofs in the
+     * order the constraints meet them (slots), written back at the end.
      *
      * <h3>Energy</h3>
      * An impulse J at the half step of velocity Verlet does the work
@@ -180,7 +187,8 @@ namespace pbx
      * Nothing is allocated until the first pair fails; then the free sides
      * are added. Each call costs O(registered faces + slaves x candidates)
      * for the detection and O(sweeps x active constraints) for the
-     * correction; the mesh size does not enter.
+     * correction, with about one sweep per step once contacts persist; the
+     * mesh size does not enter.
      */
     class ContactSurfaces
     {
@@ -224,12 +232,20 @@ namespace pbx
       void
       correct(const StepState &state, Vector &scratch);
 
-      /** Local indices (x and y, owned or ghost, sorted) of the nodes in
+      /** Local indices (x and y, owned or ghost, each once) of the nodes in
        * the constraints of the last correct(): all it may have moved. */
       const std::vector<unsigned int> &
       touched_dofs() const
       {
         return touched;
+      }
+
+      /** An upper bound of how far the last correct() moved a node of this
+       * process in x or y (m). */
+      double
+      largest_correction() const
+      {
+        return largest_motion;
       }
 
       /** What the last correct() took out of the mechanics. */
@@ -278,6 +294,13 @@ namespace pbx
       last_max_penetration() const
       {
         return max_penetration;
+      }
+
+      /** Jacobi sweeps of the last correct(). */
+      unsigned int
+      last_sweeps() const
+      {
+        return n_sweeps;
       }
 
       /** Master segment of slave @p s in the last call, or invalid. */
@@ -331,27 +354,32 @@ namespace pbx
 
       /**
        * One contact of the step: up to four nodes with gap gradient
-       * B_i = cn[i] n and tangent direction ct[i] t.
+       * B_i = w[i] n and tangent direction w[i] t.
        */
       struct Constraint
       {
         unsigned int n_nodes = 0;
-        unsigned int dofs[4][2]; //!< (x, y) local indices of each node
-        double       cn[4], ct[4];
+        /** (x, y) local dof indices of each node; from finish_constraint()
+         * on, their slots in touched. */
+        unsigned int node[4][2];
+        double       w[4];
         double       nx, ny, tx, ty;
-        double       required;       //!< smallest B.v allowed (m/s)
-        double       gap;            //!< g* (m)
-        double       diagonal_n = 0; //!< D of the normal sweeps
-        double       diagonal_t = 0; //!< D of the tangential sweeps
-        double       mu;             //!< Coulomb coefficient
-        double       jn = 0, jt = 0; //!< accumulated impulses (N s/m)
-        double       wn_before = 0, wt_before = 0; //!< B.v^{n+1/2,-}
-        double       wn_old = 0, wt_old = 0;       //!< B.v^{n-1/2,+}
+        double       required;               //!< smallest B.v allowed (m/s)
+        double       gap;                    //!< g* (m)
+        double       diagonal_n = 0;         //!< D of the normal sweeps
+        double       diagonal_t = 0;         //!< D of the tangential sweeps
+        double       mu;                     //!< Coulomb coefficient
+        double       jn = 0, jt = 0;         //!< accumulated impulses (N s/m)
+        double       wn_before = 0;          //!< B.v^{n+1/2,-}
+        double       wn_old = 0, wt_old = 0; //!< B.v^{n-1/2,+}
+        /** Node pair 2 r + pair, or slave_source + slave index: where its
+         * impulses are kept for the next step's first guess. */
+        unsigned int source;
 
         unsigned char type;
-        /** Heat: side 0 or 1 of node i and its share of that side's heat. */
+        /** Heat: side 0 or 1 of node i (which takes |w[i]| of that side's
+         * heat). */
         unsigned char side[4];
-        double        share[4];
         unsigned char phase[2];
       };
 
@@ -402,19 +430,25 @@ namespace pbx
       void
       collect_slave_constraints(const StepState &state);
 
-      /** Fill in the velocities and the requirement of a new constraint. */
+      /** Fill in the velocities, the requirement and the first guess of the
+       * constraint just added to constraints. */
       void
       finish_constraint(Constraint      &c,
                         const StepState &state,
                         const double     held);
 
       /**
-       * Sum the entries of @p scratch over the processes that hold them
-       * and apply M^-1 scratch to the velocity and dt M^-1 scratch to the
-       * displacement of the owned entries; refresh the ghosts of both.
+       * Sum the slot impulses over the processes, apply M^-1 J to the
+       * velocity and dt M^-1 J to the displacement of the owned dofs, and
+       * zero the impulses; refresh the ghost velocities.
        */
       void
       apply_impulses(const StepState &state, Vector &scratch);
+
+      /** Copy the corrected owned slots into the velocity and the
+       * displacement. */
+      void
+      write_slots(const StepState &state) const;
 
       void
       add_heat(const unsigned int dof, const double heat)
@@ -463,8 +497,66 @@ namespace pbx
       unsigned int                                   n_rebuilds = 0;
 
       // The step's constraints and the dofs they touch
-      std::vector<Constraint>   constraints;
-      std::vector<unsigned int> touched; // dofs, owned or ghost
+      std::vector<Constraint> constraints;
+      // dofs, owned or ghost, in the order the constraints meet them; the
+      // sweeps work on copies of their values in this order (slots)
+      std::vector<unsigned int> touched;
+      std::vector<unsigned int> touched_slot; // per local dof, or invalid
+      std::vector<double>       slot_velocity, slot_position, slot_inverse_mass,
+        slot_impulse;
+      /** First guess of the slot impulses: those the same contacts took in
+       * the last step (start_from_kept()). */
+      std::vector<double> slot_guess;
+
+      /** Add the impulses (@p jn, @p jt) of @p c to the slot values
+       * @p impulse. */
+      static void
+      add_impulse(std::vector<double> &impulse,
+                  const Constraint    &c,
+                  const double         jn,
+                  const double         jt)
+      {
+        for (unsigned int i = 0; i < c.n_nodes; ++i)
+          {
+            impulse[c.node[i][0]] += c.w[i] * (jn * c.nx + jt * c.tx);
+            impulse[c.node[i][1]] += c.w[i] * (jn * c.ny + jt * c.ty);
+          }
+      }
+      /** Scratch of sum_shared(). */
+      std::vector<std::pair<unsigned int, double>> shared_totals;
+
+      /**
+       * Sum the slot values @p values over the processes that hold their
+       * dofs: the owners get the totals and, with @p to_ghosts, the ghosts
+       * too. A total at an owned dof this process has no slot for goes to
+       * @p untouched(local index, total). Collective; nothing on one
+       * process.
+       */
+      template <typename Untouched>
+      void
+      sum_shared(std::vector<double> &values,
+                 Vector              &scratch,
+                 const bool           to_ghosts,
+                 const Untouched     &untouched);
+
+      /** Constraint::source of a slave s: slave_source + s. */
+      static constexpr unsigned int slave_source = 1u << 31;
+
+      /**
+       * Impulses (J_n, J_t) of the last call's constraints by source (node
+       * pairs, slaves), the first guess of the sweeps when the same contact
+       * is found again, scaled by the ratio of the steps; zero elsewhere.
+       */
+      std::vector<std::array<double, 2>> pair_impulses, slave_impulses;
+      /** Master segment of each slave's kept impulse. */
+      std::vector<unsigned int> slave_impulse_master;
+      double                    impulse_step = 0; //!< dt of the kept impulses
+      /** First guess of constraint @p c from the kept impulses. */
+      void
+      start_from_kept(Constraint &c, const double dt) const;
+      /** Keep the impulses of this call's constraints. */
+      void
+      keep_impulses(const double dt);
 
       // Results of the last call
       StepLedger            ledger;
@@ -472,6 +564,8 @@ namespace pbx
       std::vector<NodeHeat> node_heat;
       unsigned int n_closed_pairs = 0, n_active_slaves = 0, n_closed_slaves = 0;
       double       max_penetration = 0;
+      unsigned int n_sweeps        = 0;
+      double       largest_motion  = 0;
     };
   } // namespace Contact
 } // namespace pbx

@@ -280,13 +280,15 @@ namespace pbx
        * frictionless planes) after the predictor of a step of length @p dt
        * in which the top moves from @p u_top_old to @p u_top_new (m).
        * Returns the impactor's impulse on the specimen (N s/m). With
-       * @p only, just those local dofs (the ones contact has moved).
+       * @p only, again after a correction that moved those local dofs (the
+       * ones contact has moved) by at most @p reach (m).
        */
       double
       hold_at_supports(const double                     dt,
                        const double                     u_top_old,
                        const double                     u_top_new,
-                       const std::vector<unsigned int> *only = nullptr);
+                       const std::vector<unsigned int> *only  = nullptr,
+                       const double                     reach = 0);
 
       /** Shorten (or restore) dt for the current deformation; throws
        * StepFailure when it has fallen below minimum_step_fraction of the
@@ -359,6 +361,9 @@ namespace pbx
       std::vector<std::pair<unsigned int, double>> support_nodes;
       /** The same by local dof (NaN where none). */
       std::vector<double> support_y;
+      /** Entries of support_nodes within one element of a support plane
+       * after the last first pass of hold_at_supports(). */
+      std::vector<unsigned int> near_support;
       /** Impulses of the impactor on the specimen besides m a - f of its
        * nodes (contact at its nodes, its face on other nodes) and the step,
        * (N s/m, s), of the last support_window steps: their mean force is
@@ -410,6 +415,8 @@ namespace pbx
       // Wall time spent in the steps, and in their cell and face loops (s).
       double step_seconds = 0, cell_seconds = 0, face_seconds = 0,
              contact_seconds = 0;
+      // Jacobi sweeps of the contact corrector, summed over the steps.
+      unsigned long contact_sweeps = 0;
     };
   } // namespace Solver
 } // namespace pbx
