@@ -40,7 +40,7 @@ set(PBX_SOURCES
   source/contact/contact_surfaces.cc
   source/contact/contact_laws.cc
   source/heat/temperature_field.cc
-  source/solver/flat_mesh.cc
+  source/mesh/flat_mesh.cc
   source/solver/stable_time_step.cc
   source/solver/time_stepping.cc
   source/solver/simulation.cc

@@ -128,7 +128,7 @@ namespace pbx
 
     void
     TemperatureField::setup(const dealii::Triangulation<2> &tria,
-                            const Solver::FlatMesh         &flat_mesh,
+                            const Mesh::FlatMesh           &flat_mesh,
                             const std::array<double, 2>    &density,
                             const std::array<double, 2>    &specific_heat,
                             const double                    initial_temperature)

@@ -35,50 +35,31 @@ namespace pbx
 
     namespace BulkLawFactory
     {
-      namespace
+      Registry<Declarer, Creator> &
+      registry()
       {
-        std::map<std::string, std::pair<Declarer, Creator>> &
-        registry()
-        {
-          static std::map<std::string, std::pair<Declarer, Creator>> r;
-          return r;
-        }
-      } // namespace
-
-      bool
-      register_law(const std::string &name,
-                   const Declarer    &declarer,
-                   const Creator     &creator)
-      {
-        registry()[name] = {declarer, creator};
-        return true;
+        static Registry<Declarer, Creator> r("bulk law");
+        return r;
       }
 
       std::string
       names()
       {
-        std::string result;
-        for (const auto &entry : registry())
-          result += (result.empty() ? "" : "|") + entry.first;
-        return result;
+        return registry().names();
       }
 
       void
       declare_parameters(dealii::ParameterHandler &prm,
                          const std::string        &phase)
       {
-        for (const auto &entry : registry())
-          entry.second.first(prm, phase);
+        for (const auto &[name, entry] : registry().entries())
+          entry.declarer(prm, phase);
       }
 
       std::unique_ptr<BulkLaw>
       create(const std::string &name, dealii::ParameterHandler &prm)
       {
-        const auto it = registry().find(name);
-        AssertThrow(it != registry().end(),
-                    dealii::ExcMessage("Unknown bulk law <" + name +
-                                       ">; known laws: " + names()));
-        return it->second.second(prm);
+        return registry().get(name).creator(prm);
       }
     } // namespace BulkLawFactory
   }   // namespace Material

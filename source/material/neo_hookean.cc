@@ -92,6 +92,9 @@ namespace pbx
       energy = 0.5 * mu * (trC - 3 - 2 * logJ) + 0.5 * lambda * logJ * logJ;
     }
 
-    PBX_REGISTER_BULK_LAW(NeoHookean, "neo-hookean")
+    PBX_REGISTER_BULK_LAW(
+      NeoHookean,
+      "neo-hookean",
+      "compressible neo-Hookean, an elastic binder stand-in")
   } // namespace Material
 } // namespace pbx

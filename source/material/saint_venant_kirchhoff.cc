@@ -92,6 +92,9 @@ namespace pbx
         0.5 * lambda * trE * trE + mu * (E00 * E00 + E11 * E11 + 2 * E01 * E01);
     }
 
-    PBX_REGISTER_BULK_LAW(SaintVenantKirchhoff, "saint venant-kirchhoff")
+    PBX_REGISTER_BULK_LAW(
+      SaintVenantKirchhoff,
+      "saint venant-kirchhoff",
+      "hyperelastic S = lambda tr(E) I + 2 mu E (the grains)")
   } // namespace Material
 } // namespace pbx

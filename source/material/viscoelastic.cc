@@ -685,6 +685,10 @@ namespace pbx
         }
     }
 
-    PBX_REGISTER_BULK_LAW(Viscoelastic, "viscoelastic")
+    PBX_REGISTER_BULK_LAW(
+      Viscoelastic,
+      "viscoelastic",
+      "finite-strain generalized Maxwell law with a Prony series and the WLF "
+      "shift (the binder)")
   } // namespace Material
 } // namespace pbx

@@ -58,6 +58,9 @@ namespace pbx
                         "the rest is fine. Units: none.");
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(BimodalCircles, "bimodal circles")
+    PBX_REGISTER_MICROSTRUCTURE(
+      BimodalCircles,
+      "bimodal circles",
+      "randomly packed circles from a coarse and a fine normal mode")
   } // namespace Microstructure
 } // namespace pbx

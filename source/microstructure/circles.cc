@@ -150,6 +150,8 @@ namespace pbx
       return r;
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(Circles, "circles")
+    PBX_REGISTER_MICROSTRUCTURE(Circles,
+                                "circles",
+                                "circular grains listed by centre and radius")
   } // namespace Microstructure
 } // namespace pbx

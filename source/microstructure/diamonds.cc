@@ -21,6 +21,9 @@ namespace pbx
       declare_normal_size(prm);
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(Diamonds, "diamonds")
+    PBX_REGISTER_MICROSTRUCTURE(
+      Diamonds,
+      "diamonds",
+      "squares rotated by 45 degrees with normally distributed sizes")
   } // namespace Microstructure
 } // namespace pbx

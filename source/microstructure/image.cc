@@ -516,6 +516,9 @@ namespace pbx
       return s.str();
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(Image, "image")
+    PBX_REGISTER_MICROSTRUCTURE(
+      Image,
+      "image",
+      "phases from a PNG or PGM picture by a gray-value threshold")
   } // namespace Microstructure
 } // namespace pbx

@@ -1,7 +1,5 @@
 #include <pbx/microstructure/microstructure.h>
 
-#include <map>
-#include <utility>
 
 namespace pbx
 {
@@ -9,40 +7,26 @@ namespace pbx
   {
     namespace Factory
     {
-      namespace
+      Registry<Declarer, Creator> &
+      registry()
       {
-        std::map<std::string, std::pair<Declarer, Creator>> &
-        registry()
-        {
-          static std::map<std::string, std::pair<Declarer, Creator>> r;
-          return r;
-        }
-      } // namespace
-
-      bool
-      register_type(const std::string &name,
-                    const Declarer    &declarer,
-                    const Creator     &creator)
-      {
-        registry()[name] = {declarer, creator};
-        return true;
+        static Registry<Declarer, Creator> r("microstructure type");
+        return r;
       }
 
       void
       declare_parameters(dealii::ParameterHandler &prm)
       {
-        std::string names;
-        for (const auto &entry : registry())
-          names += (names.empty() ? "" : "|") + entry.first;
+        const std::string names = registry().names();
         prm.enter_subsection("Microstructure");
-        prm.declare_entry(
-          "Type",
-          "circles",
-          dealii::Patterns::Selection(names),
-          "Which microstructure fills the square: " + names +
-            ". Each type reads the subsection of the same name.");
-        for (const auto &entry : registry())
-          entry.second.first(prm);
+        prm.declare_entry("Type",
+                          "circles",
+                          dealii::Patterns::Selection(names),
+                          "Which microstructure fills the square; each type "
+                          "reads the subsection of the same name. " +
+                            registry().descriptions());
+        for (const auto &[name, entry] : registry().entries())
+          entry.declarer(prm);
         prm.leave_subsection();
       }
 
@@ -52,11 +36,8 @@ namespace pbx
              const double              element_size)
       {
         prm.enter_subsection("Microstructure");
-        const std::string type = prm.get("Type");
-        const auto        it   = registry().find(type);
-        AssertThrow(it != registry().end(),
-                    dealii::ExcMessage("Unknown microstructure type <" + type +
-                                       ">."));
+        const std::string type  = prm.get("Type");
+        const auto       &entry = registry().get(type);
         prm.enter_subsection(type);
         try
           {
@@ -67,7 +48,7 @@ namespace pbx
             // this type does not measure itself on the mesh
           }
         prm.leave_subsection();
-        auto m = it->second.second(prm, side_length);
+        auto m = entry.creator(prm, side_length);
         prm.leave_subsection();
         return m;
       }

@@ -24,6 +24,9 @@ namespace pbx
       declare_normal_size(prm);
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(Multifaceted, "multifaceted")
+    PBX_REGISTER_MICROSTRUCTURE(
+      Multifaceted,
+      "multifaceted",
+      "irregular faceted grains: cells of the power diagram of a circle packing")
   } // namespace Microstructure
 } // namespace pbx

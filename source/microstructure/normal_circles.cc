@@ -26,6 +26,9 @@ namespace pbx
       declare_normal_size(prm);
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(NormalCircles, "normal circles")
+    PBX_REGISTER_MICROSTRUCTURE(
+      NormalCircles,
+      "normal circles",
+      "randomly packed circles with normally distributed diameters")
   } // namespace Microstructure
 } // namespace pbx

@@ -37,6 +37,8 @@ namespace pbx
       return r;
     }
 
-    PBX_REGISTER_MICROSTRUCTURE(Uniform, "uniform")
+    PBX_REGISTER_MICROSTRUCTURE(Uniform,
+                                "uniform",
+                                "the whole square one phase")
   } // namespace Microstructure
 } // namespace pbx

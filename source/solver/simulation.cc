@@ -46,8 +46,9 @@ namespace pbx
         "Bulk law",
         grain ? "saint venant-kirchhoff" : "viscoelastic",
         dealii::Patterns::Selection(Material::BulkLawFactory::names()),
-        "Constitutive law of the phase: " + Material::BulkLawFactory::names() +
-          ". Each law reads the subsection of its name.");
+        "Constitutive law of the phase; each law reads the subsection of its "
+        "name. " +
+          Material::BulkLawFactory::registry().descriptions());
       prm.declare_entry("Density",
                         grain ? "1580" : "900",
                         dealii::Patterns::Double(0),
@@ -391,7 +392,7 @@ namespace pbx
       lambda_max.assign(2 * mesh.n_faces, 0);
       // A pre-cracked specimen: faces failed at t = 0, in contact if contact
       // is on; their fracture energy is not part of the run's ledger.
-      initial_fracture_local = {{0, 0, 0}};
+      energy_local.initial_fracture = {{0, 0, 0}};
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
         {
           const double *X = &mesh.face_vertices[4 * k];
@@ -399,7 +400,7 @@ namespace pbx
                                           0.5 * (X[1] + X[3])))
             continue;
           lambda_max[2 * k] = lambda_max[2 * k + 1] = 1.;
-          initial_fracture_local[mesh.face_type[k]] +=
+          energy_local.initial_fracture[mesh.face_type[k]] +=
             2 * mesh.face_weight[k] *
             cohesive->law(mesh.face_type[k]).dissipated_energy(1.);
           if (contact)
@@ -549,7 +550,7 @@ namespace pbx
                   heat->add_cell_heat(c, mesh.cell_area[c] * dissipation[c]);
               }
         }
-      viscous_local += viscous;
+      energy_local.viscous += viscous;
 
       // f_a -= A P grad N_a
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
@@ -608,9 +609,9 @@ namespace pbx
             }
           frame.add_moment(f, d, moment);
         }
-      contact_loss_local += released;
+      energy_local.contact_loss += released;
       if (with_energy)
-        cohesive_recoverable_local = recoverable;
+        energy_local.cohesive_recoverable = recoverable;
       face_seconds += std::chrono::duration<double>(
                         std::chrono::steady_clock::now() - cells_done)
                         .count();
@@ -685,8 +686,8 @@ namespace pbx
                 if (top_slot.find(i) != top_slot.end())
                   support_impulse -= impulse;
               for (unsigned int t = 0; t < 3; ++t)
-                friction_local[t] += ledger.friction.work[t];
-              contact_loss_local += ledger.normal_loss;
+                energy_local.friction[t] += ledger.friction.work[t];
+              energy_local.contact_loss += ledger.normal_loss;
               max_penetration_local = std::max(max_penetration_local,
                                                contact->last_max_penetration());
               if (heat)
@@ -736,7 +737,7 @@ namespace pbx
       // they are averaged over the last steps, since a single step's
       // impulse over dt is not a force.
       const double v_plane = (u_top - loading.displacement(current_time)) / dt;
-      external_work_local += work + support_impulse * v_plane;
+      energy_local.external_work += work + support_impulse * v_plane;
       support_impulses[n_steps % support_window] = {support_impulse, dt};
 
       // Thermal step with the heat of the steps since the last one
@@ -818,7 +819,7 @@ namespace pbx
         for (const unsigned int i : *only)
           if (i < support_y.size() && !std::isnan(support_y[i]))
             hold(i, support_y[i]);
-      contact_loss_local += loss;
+      energy_local.contact_loss += loss;
       return impulse_top;
     }
 

@@ -45,18 +45,6 @@ namespace pbx
       }
 
       /** Element-wise sum of a vector over all processes. */
-      std::vector<double>
-      sum_over_processes(std::vector<double> v, const MPI_Comm comm)
-      {
-        MPI_Allreduce(MPI_IN_PLACE,
-                      v.data(),
-                      v.size(),
-                      MPI_DOUBLE,
-                      MPI_SUM,
-                      comm);
-        return v;
-      }
-
       std::vector<unsigned int>
       sum_over_processes(std::vector<unsigned int> v, const MPI_Comm comm)
       {
@@ -94,41 +82,30 @@ namespace pbx
     Energies
     Simulation::energies() const
     {
-      // Local sums, then one reduction.
-      std::vector<double> local(12, 0.);
-      local[0]        = external_work_local;
+      // This process's share, then one reduction.
+      Energies e;
+      e.external_work = energy_local.external_work;
       const double *v = velocity.begin();
       for (std::size_t i = 0; i < inverse_mass.size(); ++i)
-        local[1] += 0.5 * v[i] * v[i] / inverse_mass[i];
+        e.kinetic += 0.5 * v[i] * v[i] / inverse_mass[i];
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
-        local[2] += mesh.cell_area[c] * stored_energy[c];
-      local[3] = cohesive_recoverable_local;
+        e.strain_energy += mesh.cell_area[c] * stored_energy[c];
+      e.cohesive_recoverable = energy_local.cohesive_recoverable;
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
         {
           const auto &law = cohesive->law(mesh.face_type[k]);
-          local[4 + mesh.face_type[k]] +=
+          e.fracture[mesh.face_type[k]] +=
             mesh.face_weight[k] *
             (law.dissipated_energy(lambda_max[2 * k]) +
              law.dissipated_energy(lambda_max[2 * k + 1]));
         }
       for (unsigned int t = 0; t < 3; ++t)
-        local[4 + t] -= initial_fracture_local[t];
-      local[7] = viscous_local;
-      for (unsigned int t = 0; t < 3; ++t)
-        local[8 + t] = friction_local[t];
-      local[11]         = contact_loss_local;
-      const auto global = sum_over_processes(local, comm);
-      Energies   e;
-      e.external_work        = global[0];
-      e.kinetic              = global[1];
-      e.strain_energy        = global[2];
-      e.cohesive_recoverable = global[3];
-      e.fracture             = {{global[4], global[5], global[6]}};
-      e.viscous              = global[7];
-      e.friction             = {{global[8], global[9], global[10]}};
-      e.contact_loss         = global[11];
-      e.thermal              = heat ? heat->total_heat() : 0.;
-      return e;
+        e.fracture[t] -= energy_local.initial_fracture[t];
+      e.viscous      = energy_local.viscous;
+      e.friction     = energy_local.friction;
+      e.contact_loss = energy_local.contact_loss;
+      e.thermal      = heat ? heat->total_heat() : 0.;
+      return e.sum_over_processes(comm);
     }
 
     HistoryPoint

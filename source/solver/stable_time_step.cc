@@ -62,7 +62,7 @@ namespace pbx
 
     StableTimeStep
     estimate_stable_time_step(
-      const FlatMesh                                           &mesh,
+      const Mesh::FlatMesh                                     &mesh,
       const dealii::LinearAlgebra::distributed::Vector<double> &mass,
       const std::array<PhaseStiffness, 2>                      &phases,
       const Cohesive::CohesiveLaws                             &cohesive_laws,

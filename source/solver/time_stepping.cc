@@ -9,7 +9,7 @@ namespace pbx
   namespace Solver
   {
     void
-    StepSizeControl::initialize(const FlatMesh            &flat_mesh,
+    StepSizeControl::initialize(const Mesh::FlatMesh      &flat_mesh,
                                 const StableTimeStep      &reference,
                                 const std::vector<double> &cell_omega2,
                                 const double               initial_step,

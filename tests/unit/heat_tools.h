@@ -7,7 +7,7 @@
 
 #include <pbx/heat/temperature_field.h>
 #include <pbx/mesh/crossed_mesh.h>
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/fully_distributed_tria.h>
@@ -25,7 +25,7 @@ namespace pbx_tests
     dealii::parallel::fullydistributed::Triangulation<2> tria;
     dealii::FESystem<2>                                  fe;
     dealii::DoFHandler<2>                                dof_handler;
-    pbx::Solver::FlatMesh                                flat;
+    pbx::Mesh::FlatMesh                                  flat;
     double                                               side_length;
 
     /**

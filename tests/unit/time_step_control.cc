@@ -21,8 +21,8 @@ int
 main()
 {
   std::cout << std::setprecision(8);
-  const double h = 30e-6;
-  FlatMesh     mesh;
+  const double        h = 30e-6;
+  pbx::Mesh::FlatMesh mesh;
   mesh.n_cells        = 1;
   mesh.cell_gradients = {-1 / h, -1 / h, 1 / h, 0, 0, 1 / h};
   StableTimeStep reference;

@@ -9,8 +9,6 @@
 
 #include <pbx/material/viscoelastic.h>
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -18,19 +16,13 @@
 #include <tests.h>
 #include <vector>
 
+#include "viscoelastic_tools.h"
+
+using namespace pbx::Material;
+using namespace viscoelastic_tests;
+
 namespace
 {
-  using namespace pbx::Material;
-
-  std::unique_ptr<BulkLaw>
-  make_law(const std::string &lines = "")
-  {
-    dealii::ParameterHandler prm;
-    BulkLawFactory::declare_parameters(prm, "Binder");
-    prm.parse_input_from_string("subsection viscoelastic\n" + lines + "end\n");
-    return BulkLawFactory::create("viscoelastic", prm);
-  }
-
   const unsigned int n_cells = 3;
 
   void

@@ -6,26 +6,19 @@
 #include <pbx/material/viscoelastic.h>
 
 #include <deal.II/base/exceptions.h>
-#include <deal.II/base/parameter_handler.h>
 
 #include <iostream>
 #include <memory>
 #include <string>
 #include <tests.h>
 
+#include "viscoelastic_tools.h"
+
+using namespace pbx::Material;
+using namespace viscoelastic_tests;
+
 namespace
 {
-  using namespace pbx::Material;
-
-  std::unique_ptr<BulkLaw>
-  make_law(const std::string &lines = "")
-  {
-    dealii::ParameterHandler prm;
-    BulkLawFactory::declare_parameters(prm, "Binder");
-    prm.parse_input_from_string("subsection viscoelastic\n" + lines + "end\n");
-    return BulkLawFactory::create("viscoelastic", prm);
-  }
-
   /** The exception text of creating a law from @p lines ("" if none). */
   std::string
   error_of(const std::string &lines)

@@ -5,135 +5,16 @@
 
 #include <pbx/material/viscoelastic.h>
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <tests.h>
 #include <vector>
 
-namespace
-{
-  using namespace pbx::Material;
+#include "viscoelastic_tools.h"
 
-  /** The viscoelastic law from the registry, with extra prm lines. */
-  std::unique_ptr<BulkLaw>
-  make_law(const std::string &lines = "")
-  {
-    dealii::ParameterHandler prm;
-    BulkLawFactory::declare_parameters(prm, "Binder");
-    prm.parse_input_from_string("subsection viscoelastic\n" + lines + "end\n");
-    return BulkLawFactory::create("viscoelastic", prm);
-  }
-
-  /** One binder cell driven through CellBatch by a given F(t). */
-  struct MaterialPoint
-  {
-    MaterialPoint(const Viscoelastic &law, const double temperature)
-      : law(law)
-      , history(law.n_history_values())
-      , temperature(temperature)
-    {
-      law.initialize_history(history.data());
-    }
-
-    /**
-     * Advance to @p F_new over @p dt and book the work of the step with the
-     * midpoint rule of the update: P_mid : (F_new - F) with
-     * P_mid = tau_mid F_mid^{-T}, tau_mid = (Q tau_n Q^T + tau_{n+1})/2,
-     * i.e. tau_mid : (L dt) with L dt = (F_new - F) F_mid^{-1} and Q the
-     * Hughes-Winget rotation of L; tau = P F^T from the law's output. The
-     * plain trapezoidal rule 1/2 (P_n + P_{n+1}) : (F_new - F) is booked too.
-     */
-    void
-    step(const double dt, const double *F_new)
-    {
-      double    P_new[4], psi = 0, d = 0;
-      CellBatch batch;
-      batch.n_cells       = 1;
-      batch.F             = F_new;
-      batch.F_old         = F;
-      batch.temperature   = &temperature;
-      batch.history       = history.data();
-      batch.P             = P_new;
-      batch.stored_energy = &psi;
-      batch.dissipation   = &d;
-      law.update(dt, batch);
-
-      double Fm[4], dF[4], t0[4], t1[4];
-      for (unsigned int i = 0; i < 4; ++i)
-        {
-          Fm[i] = 0.5 * (F[i] + F_new[i]);
-          dF[i] = F_new[i] - F[i];
-        }
-      kirchhoff(P, F, t0);
-      kirchhoff(P_new, F_new, t1);
-      const double Jm    = Fm[0] * Fm[3] - Fm[1] * Fm[2];
-      const double Fi[4] = {Fm[3] / Jm, -Fm[1] / Jm, -Fm[2] / Jm, Fm[0] / Jm};
-      double       L[4];
-      for (unsigned int i = 0; i < 2; ++i)
-        for (unsigned int j = 0; j < 2; ++j)
-          L[2 * i + j] = dF[2 * i] * Fi[j] + dF[2 * i + 1] * Fi[2 + j];
-      const double h = 0.25 * (L[1] - L[2]);
-      const double c = (1 - h * h) / (1 + h * h), s = 2 * h / (1 + h * h);
-      const double Q[4]  = {c, s, -s, c};
-      double       QT[4] = {0, 0, 0, 0}, t0r[4] = {0, 0, 0, 0};
-      for (unsigned int i = 0; i < 2; ++i)
-        for (unsigned int j = 0; j < 2; ++j)
-          for (unsigned int k = 0; k < 2; ++k)
-            QT[2 * i + j] += Q[2 * i + k] * t0[2 * k + j];
-      for (unsigned int i = 0; i < 2; ++i)
-        for (unsigned int j = 0; j < 2; ++j)
-          for (unsigned int k = 0; k < 2; ++k)
-            t0r[2 * i + j] += QT[2 * i + k] * Q[2 * j + k];
-      const double D[4] = {L[0],
-                           0.5 * (L[1] + L[2]),
-                           0.5 * (L[1] + L[2]),
-                           L[3]};
-      for (unsigned int i = 0; i < 4; ++i)
-        {
-          work += 0.5 * (t0r[i] + t1[i]) * D[i];
-          work_trapezoid += 0.5 * (P[i] + P_new[i]) * dF[i];
-          P[i] = P_new[i];
-          F[i] = F_new[i];
-        }
-      stored = psi;
-      dissipated += d;
-      last_dissipation = d;
-      time += dt;
-    }
-
-    /** tau = P F^T, in-plane (xx, xy, yx, yy). */
-    static void
-    kirchhoff(const double *P, const double *F, double *tau)
-    {
-      tau[0] = P[0] * F[0] + P[1] * F[1];
-      tau[1] = P[0] * F[2] + P[1] * F[3];
-      tau[2] = P[2] * F[0] + P[3] * F[1];
-      tau[3] = P[2] * F[2] + P[3] * F[3];
-    }
-
-    /** Kirchhoff stress of the current state, in-plane (xx, xy, yx, yy). */
-    void
-    kirchhoff(double *tau) const
-    {
-      kirchhoff(P, F, tau);
-    }
-
-    const Viscoelastic &law;
-    std::vector<double> history;
-    double              temperature;
-    double              F[4]             = {1, 0, 0, 1};
-    double              P[4]             = {0, 0, 0, 0};
-    double              time             = 0;
-    double              work             = 0;
-    double              work_trapezoid   = 0;
-    double              stored           = 0;
-    double              dissipated       = 0;
-    double              last_dissipation = 0;
-  };
-} // namespace
+using namespace pbx::Material;
+using namespace viscoelastic_tests;
 
 namespace
 {

@@ -6,7 +6,6 @@
 #include <pbx/material/viscoelastic.h>
 
 #include <deal.II/base/exceptions.h>
-#include <deal.II/base/parameter_handler.h>
 
 #include <cmath>
 #include <iostream>
@@ -15,19 +14,13 @@
 #include <tests.h>
 #include <vector>
 
+#include "viscoelastic_tools.h"
+
+using namespace pbx::Material;
+using namespace viscoelastic_tests;
+
 namespace
 {
-  using namespace pbx::Material;
-
-  std::unique_ptr<BulkLaw>
-  make_law(const std::string &lines = "")
-  {
-    dealii::ParameterHandler prm;
-    BulkLawFactory::declare_parameters(prm, "Binder");
-    prm.parse_input_from_string("subsection viscoelastic\n" + lines + "end\n");
-    return BulkLawFactory::create("viscoelastic", prm);
-  }
-
   /** Update a batch of two cells; return the exception text ("" if none). */
   std::string
   try_update(const BulkLaw &law, const double T_second_cell)

@@ -19,7 +19,7 @@ namespace pbx
   namespace Contact
   {
     /**
-     * The arrays of Solver::FlatMesh the contact module reads, as plain
+     * The arrays of Mesh::FlatMesh the contact module reads, as plain
      * pointers (see flat_mesh_view.h for the adapter). Positions are
      * reference coordinates plus the displacement; both sides of a periodic
      * face use the reference coordinates of its minus side.

@@ -2,21 +2,21 @@
 #define pbx_contact_flat_mesh_view_h
 
 #include <pbx/contact/contact_surfaces.h>
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 
 namespace pbx
 {
   namespace Contact
   {
     /**
-     * The MeshView of a Solver::FlatMesh. @p element_size is the side h of
+     * The MeshView of a Mesh::FlatMesh. @p element_size is the side h of
      * the crossed squares; @p periodic is true for confined scenes.
      */
     inline MeshView
-    make_mesh_view(const Solver::FlatMesh &mesh,
-                   const double            side_length,
-                   const double            element_size,
-                   const bool              periodic)
+    make_mesh_view(const Mesh::FlatMesh &mesh,
+                   const double          side_length,
+                   const double          element_size,
+                   const bool            periodic)
     {
       MeshView view;
       view.n_faces             = mesh.n_faces;

@@ -2,7 +2,7 @@
 #define pbx_heat_temperature_field_h
 
 #include <pbx/heat/thermal_properties.h>
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
@@ -136,7 +136,7 @@ namespace pbx
        */
       void
       setup(const dealii::Triangulation<2> &tria,
-            const Solver::FlatMesh         &mesh,
+            const Mesh::FlatMesh           &mesh,
             const std::array<double, 2>    &density,
             const std::array<double, 2>    &specific_heat,
             const double                    initial_temperature);
@@ -357,13 +357,13 @@ namespace pbx
       void
       update_ghosts();
 
-      Parameters              prm;
-      dealii::FE_SimplexP<2>  fe;
-      dealii::DoFHandler<2>   dof_handler;
-      MPI_Comm                comm      = MPI_COMM_SELF;
-      const Solver::FlatMesh *mesh      = nullptr;
-      std::array<double, 2>   rho_c     = {{0, 0}};
-      double                  T_initial = 300;
+      Parameters             prm;
+      dealii::FE_SimplexP<2> fe;
+      dealii::DoFHandler<2>  dof_handler;
+      MPI_Comm               comm      = MPI_COMM_SELF;
+      const Mesh::FlatMesh  *mesh      = nullptr;
+      std::array<double, 2>  rho_c     = {{0, 0}};
+      double                 T_initial = 300;
 
       Vector                    theta, heat_increment, flux, capacity;
       mutable Vector            output_temperature;

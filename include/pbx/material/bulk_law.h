@@ -1,6 +1,8 @@
 #ifndef pbx_material_bulk_law_h
 #define pbx_material_bulk_law_h
 
+#include <pbx/base/registry.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <cstddef>
@@ -111,9 +113,10 @@ namespace pbx
 
 
     /**
-     * Registry of bulk laws: each law registers a function that declares its
-     * parameters and one that creates it from them. Laws register themselves
-     * with PBX_REGISTER_BULK_LAW at the bottom of their .cc file.
+     * Registry of bulk laws: each law registers a description, a function
+     * that declares its parameters and one that creates it from them. Laws
+     * register themselves with PBX_REGISTER_BULK_LAW at the bottom of their
+     * .cc file.
      */
     namespace BulkLawFactory
     {
@@ -124,10 +127,9 @@ namespace pbx
       using Creator =
         std::function<std::unique_ptr<BulkLaw>(dealii::ParameterHandler &)>;
 
-      bool
-      register_law(const std::string &name,
-                   const Declarer    &declarer,
-                   const Creator     &creator);
+      /** The registry of bulk laws. */
+      Registry<Declarer, Creator> &
+      registry();
 
       /** All registered names, separated by '|' (for Patterns::Selection). */
       std::string
@@ -149,16 +151,17 @@ namespace pbx
 } // namespace pbx
 
 /**
- * Register a bulk law class. The class needs a static
- * declare_parameters(ParameterHandler&, const std::string &phase) and a
- * constructor from ParameterHandler& (reading its own subsection).
+ * Register a bulk law class with a one-line description. The class needs a
+ * static declare_parameters(ParameterHandler&, const std::string &phase)
+ * and a constructor from ParameterHandler& (reading its own subsection).
  */
-#define PBX_REGISTER_BULK_LAW(classname, lawname)                     \
+#define PBX_REGISTER_BULK_LAW(classname, lawname, description)        \
   namespace                                                           \
   {                                                                   \
     const bool pbx_bulk_law_registered_##classname =                  \
-      pbx::Material::BulkLawFactory::register_law(                    \
+      pbx::Material::BulkLawFactory::registry().add(                  \
         lawname,                                                      \
+        description,                                                  \
         [](dealii::ParameterHandler &prm, const std::string &phase) { \
           prm.enter_subsection(lawname);                              \
           classname::declare_parameters(prm, phase);                  \

@@ -1,6 +1,8 @@
 #ifndef pbx_microstructure_microstructure_h
 #define pbx_microstructure_microstructure_h
 
+#include <pbx/base/registry.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <functional>
@@ -70,7 +72,8 @@ namespace pbx
     /**
      * Registry of microstructure types, chosen by "Type" in subsection
      * "Microstructure". A type registers itself with
-     * PBX_REGISTER_MICROSTRUCTURE at the bottom of its .cc file, declares its
+     * PBX_REGISTER_MICROSTRUCTURE at the bottom of its .cc file with a
+     * description, declares its
      * parameters in a subsection named after it, and is constructed from
      * (ParameterHandler&, side length in m) inside that subsection.
      */
@@ -80,10 +83,9 @@ namespace pbx
       using Creator  = std::function<
         std::unique_ptr<Microstructure>(dealii::ParameterHandler &, double)>;
 
-      bool
-      register_type(const std::string &name,
-                    const Declarer    &declarer,
-                    const Creator     &creator);
+      /** The registry of microstructure types. */
+      Registry<Declarer, Creator> &
+      registry();
 
       /** Declare subsection "Microstructure" with every registered type. */
       void
@@ -103,24 +105,27 @@ namespace pbx
   }   // namespace Microstructure
 } // namespace pbx
 
-#define PBX_REGISTER_MICROSTRUCTURE(classname, typename_)           \
-  namespace                                                         \
-  {                                                                 \
-    const bool pbx_microstructure_registered_##classname =          \
-      pbx::Microstructure::Factory::register_type(                  \
-        typename_,                                                  \
-        [](dealii::ParameterHandler &prm) {                         \
-          prm.enter_subsection(typename_);                          \
-          classname::declare_parameters(prm);                       \
-          prm.leave_subsection();                                   \
-        },                                                          \
-        [](dealii::ParameterHandler &prm, const double side_length) \
-          -> std::unique_ptr<pbx::Microstructure::Microstructure> { \
-          prm.enter_subsection(typename_);                          \
-          auto m = std::make_unique<classname>(prm, side_length);   \
-          prm.leave_subsection();                                   \
-          return m;                                                 \
-        });                                                         \
+/** Register a microstructure class under @p typename_ with a one-line
+ * description. */
+#define PBX_REGISTER_MICROSTRUCTURE(classname, typename_, description) \
+  namespace                                                            \
+  {                                                                    \
+    const bool pbx_microstructure_registered_##classname =             \
+      pbx::Microstructure::Factory::registry().add(                    \
+        typename_,                                                     \
+        description,                                                   \
+        [](dealii::ParameterHandler &prm) {                            \
+          prm.enter_subsection(typename_);                             \
+          classname::declare_parameters(prm);                          \
+          prm.leave_subsection();                                      \
+        },                                                             \
+        [](dealii::ParameterHandler &prm, const double side_length)    \
+          -> std::unique_ptr<pbx::Microstructure::Microstructure> {    \
+          prm.enter_subsection(typename_);                             \
+          auto m = std::make_unique<classname>(prm, side_length);      \
+          prm.leave_subsection();                                      \
+          return m;                                                    \
+        });                                                            \
   }
 
 #endif

@@ -8,8 +8,9 @@
 #include <pbx/heat/temperature_field.h>
 #include <pbx/material/bulk_law.h>
 #include <pbx/mesh/crossed_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 #include <pbx/microstructure/microstructure.h>
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/solver/energy_ledger.h>
 #include <pbx/solver/stable_time_step.h>
 #include <pbx/solver/time_stepping.h>
 
@@ -88,35 +89,6 @@ namespace pbx
       }
     };
 
-    /** The energy ledger (J/m), named as the columns of energy.csv. */
-    struct Energies
-    {
-      double                external_work        = 0;
-      double                kinetic              = 0;
-      double                strain_energy        = 0;
-      double                cohesive_recoverable = 0;
-      std::array<double, 3> fracture             = {{0, 0, 0}};
-      double                viscous              = 0;
-      std::array<double, 3> friction             = {{0, 0, 0}};
-      /**
-       * Taken out of the mechanics by contact: the loss of the inelastic
-       * normal corrections, and the compression energy of node pairs that
-       * fail in compression (their penalty K0 Delta_n^2/2 is not carried
-       * over by the kinematic contact).
-       */
-      double contact_loss = 0;
-      double thermal      = 0;
-
-      /** External work minus everything else. */
-      double
-      residual() const
-      {
-        return external_work - kinetic - strain_energy - cohesive_recoverable -
-               fracture[0] - fracture[1] - fracture[2] - viscous - friction[0] -
-               friction[1] - friction[2] - contact_loss;
-      }
-    };
-
     /** One row of the stress-strain history. */
     struct HistoryPoint
     {
@@ -171,7 +143,7 @@ namespace pbx
       void
       advance_to(const double end_time);
 
-      const FlatMesh &
+      const Mesh::FlatMesh &
       flat_mesh() const
       {
         return mesh;
@@ -344,18 +316,16 @@ namespace pbx
       dealii::DoFHandler<2>                                dof_handler;
 
       // Flat data of the time loop
-      FlatMesh                                  mesh;
+      Mesh::FlatMesh                            mesh;
       Heat::Parameters                          heat_parameters;
       std::unique_ptr<Heat::TemperatureField>   heat; // null with Mode = off
       std::unique_ptr<Contact::ContactLaws>     contact_laws;
       std::unique_ptr<Contact::ContactSurfaces> contact; // null if disabled
       double                                    max_penetration_local = 0;
       /** Whether any process has contact to correct (set each step). */
-      bool contact_active = false;
-      /** Fracture energy of the faces failed at t = 0, per type (J/m). */
-      std::array<double, 3> initial_fracture_local = {{0, 0, 0}};
-      StableTimeStep        stable_step;
-      StepSizeControl       step_control;
+      bool            contact_active = false;
+      StableTimeStep  stable_step;
+      StepSizeControl step_control;
       /** (local y dof, reference y) of the free y components of owned
        * nodes, which the support planes hold (hold_at_supports()). */
       std::vector<std::pair<unsigned int, double>> support_nodes;
@@ -405,12 +375,8 @@ namespace pbx
       std::string                input_text;
 
       // Ledger (local sums, summed over processes on demand)
-      double                external_work_local        = 0;
-      double                viscous_local              = 0;
-      double                cohesive_recoverable_local = 0;
-      std::array<double, 3> friction_local             = {{0, 0, 0}};
-      double                contact_loss_local         = 0;
-      double                friction_onset_strain      = -1; // none yet
+      EnergyLedger energy_local;
+      double       friction_onset_strain = -1; // none yet
 
       // Wall time spent in the steps, and in their cell and face loops (s).
       double step_seconds = 0, cell_seconds = 0, face_seconds = 0,

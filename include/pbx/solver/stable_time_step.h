@@ -2,7 +2,7 @@
 #define pbx_solver_stable_time_step_h
 
 #include <pbx/cohesive/bilinear_law.h>
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 
 #include <deal.II/lac/la_parallel_vector.h>
 
@@ -65,7 +65,7 @@ namespace pbx
      */
     StableTimeStep
     estimate_stable_time_step(
-      const FlatMesh                                           &mesh,
+      const Mesh::FlatMesh                                     &mesh,
       const dealii::LinearAlgebra::distributed::Vector<double> &mass,
       const std::array<PhaseStiffness, 2>                      &phases,
       const Cohesive::CohesiveLaws                             &cohesive_laws,

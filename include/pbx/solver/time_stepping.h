@@ -1,7 +1,7 @@
 #ifndef pbx_solver_time_stepping_h
 #define pbx_solver_time_stepping_h
 
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 #include <pbx/solver/stable_time_step.h>
 
 #include <algorithm>
@@ -42,7 +42,7 @@ namespace pbx
        * element eigenvalue of every cell (1/s^2).
        */
       void
-      initialize(const FlatMesh            &mesh,
+      initialize(const Mesh::FlatMesh      &mesh,
                  const StableTimeStep      &reference,
                  const std::vector<double> &cell_omega2,
                  const double               initial_step,
@@ -93,12 +93,12 @@ namespace pbx
       }
 
     private:
-      const FlatMesh     *mesh = nullptr;
-      std::vector<double> omega2_reference;  // omega_c0^2 (1/s^2)
-      std::vector<double> inverse_gradient2; // 1 / max_a |grad_X N_a|^2
-      double              omega2_cohesive = 0;
-      double              initial         = 0;
-      double              safety          = 0;
+      const Mesh::FlatMesh *mesh = nullptr;
+      std::vector<double>   omega2_reference;  // omega_c0^2 (1/s^2)
+      std::vector<double>   inverse_gradient2; // 1 / max_a |grad_X N_a|^2
+      double                omega2_cohesive = 0;
+      double                initial         = 0;
+      double                safety          = 0;
     };
   } // namespace Solver
 } // namespace pbx

@@ -1,5 +1,5 @@
-#ifndef pbx_solver_flat_mesh_h
-#define pbx_solver_flat_mesh_h
+#ifndef pbx_mesh_flat_mesh_h
+#define pbx_mesh_flat_mesh_h
 
 #include <deal.II/base/partitioner.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -11,7 +11,7 @@
 
 namespace pbx
 {
-  namespace Solver
+  namespace Mesh
   {
     /**
      * The discontinuous-across-interfaces data structure of the time loop,
@@ -115,7 +115,7 @@ namespace pbx
       /** Local indices of the y dofs moved by the impactor (top). */
       std::vector<unsigned int> top_dofs;
     };
-  } // namespace Solver
+  } // namespace Mesh
 } // namespace pbx
 
 #endif

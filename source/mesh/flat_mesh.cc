@@ -1,6 +1,6 @@
 #include <pbx/cohesive/bilinear_law.h>
 #include <pbx/mesh/crossed_mesh.h>
-#include <pbx/solver/flat_mesh.h>
+#include <pbx/mesh/flat_mesh.h>
 
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe.h>
@@ -10,7 +10,7 @@
 
 namespace pbx
 {
-  namespace Solver
+  namespace Mesh
   {
     namespace
     {
@@ -282,5 +282,5 @@ namespace pbx
       top_dofs.erase(std::unique(top_dofs.begin(), top_dofs.end()),
                      top_dofs.end());
     }
-  } // namespace Solver
+  } // namespace Mesh
 } // namespace pbx
