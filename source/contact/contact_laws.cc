@@ -44,12 +44,12 @@ namespace pbx
         "(dimensionless).");
       prm.declare_entry(
         "Sweeps",
-        "16",
+        "8",
         dealii::Patterns::Integer(1, 50),
         "Largest number of Jacobi sweeps of the impulse corrector per step; "
         "contacts that share a node converge towards the coupled solution "
-        "with each sweep, starting from the impulses of the last step (what "
-        "the sweeps leave is held, not pushed out, in later steps).");
+        "with each sweep, from below (what the sweeps leave is held, not "
+        "pushed out, in later steps).");
       prm.declare_entry(
         "Tolerance",
         "0.05",

@@ -448,7 +448,6 @@ namespace pbx
                   slot_position.push_back(u[d]);
                   slot_inverse_mass.push_back(minv[d]);
                   slot_impulse.push_back(0.);
-                  slot_guess.push_back(0.);
                 }
               slot_impulse[slot] += b[k];
               c.node[i][k] = slot;
@@ -456,55 +455,6 @@ namespace pbx
         }
       // g(u* + dt dv) = g* + dt B.dv >= held
       c.required = c.wn_before + (held - c.gap) / dt;
-      start_from_kept(c, dt);
-      if (c.jn != 0.)
-        add_impulse(slot_guess, c, c.jn, c.jt);
-    }
-
-    void
-    ContactSurfaces::start_from_kept(Constraint &c, const double dt) const
-    {
-      const std::array<double, 2> *kept = nullptr;
-      if (c.source < slave_source)
-        {
-          if (c.source < pair_impulses.size())
-            kept = &pair_impulses[c.source];
-        }
-      else
-        {
-          const unsigned int s = c.source - slave_source;
-          if (s < slave_impulses.size() &&
-              slave_impulse_master[s] == slaves[s].master)
-            kept = &slave_impulses[s];
-        }
-      if (kept == nullptr || impulse_step <= 0)
-        return;
-      // a steady contact force takes the same impulse per unit time
-      const double scale = dt / impulse_step;
-      c.jn               = scale * (*kept)[0];
-      c.jt               = scale * (*kept)[1];
-    }
-
-    void
-    ContactSurfaces::keep_impulses(const double dt)
-    {
-      for (auto &k : pair_impulses)
-        k = {{0., 0.}};
-      for (auto &k : slave_impulses)
-        k = {{0., 0.}};
-      pair_impulses.resize(pair_flags.size(), {{0., 0.}});
-      slave_impulses.resize(slaves.size(), {{0., 0.}});
-      slave_impulse_master.resize(slaves.size(), invalid);
-      for (const Constraint &c : constraints)
-        if (c.source < slave_source)
-          pair_impulses[c.source] = {{c.jn, c.jt}};
-        else
-          {
-            const unsigned int s    = c.source - slave_source;
-            slave_impulses[s]       = {{c.jn, c.jt}};
-            slave_impulse_master[s] = slaves[s].master;
-          }
-      impulse_step = dt;
     }
 
     void
@@ -587,7 +537,6 @@ namespace pbx
               c.type     = type;
               c.phase[0] = pair_phase[2 * r];
               c.phase[1] = pair_phase[2 * r + 1];
-              c.source   = 2 * r + pair;
               finish_constraint(c, state, held);
               ++n_closed_pairs;
             }
@@ -714,7 +663,6 @@ namespace pbx
           c.mu       = laws.friction_coefficient(c.type);
           c.phase[0] = sl.phase;
           c.phase[1] = m.phase;
-          c.source   = slave_source + s;
           sl.master  = best;
           finish_constraint(c, state, held);
           ++n_closed_slaves;
@@ -889,7 +837,6 @@ namespace pbx
       slot_position.clear();
       slot_inverse_mass.clear();
       slot_impulse.clear();
-      slot_guess.clear();
       touched_slot.resize(scratch.locally_owned_size() +
                             scratch.get_partitioner()->n_ghost_indices(),
                           invalid);
@@ -944,9 +891,7 @@ namespace pbx
                 weight * (std::abs(c.tx) * sx + std::abs(c.ty) * sy);
             }
         }
-      // the first guess (added up in finish_constraint()) is applied first
-      slot_impulse.swap(slot_guess);
-      apply_impulses(state, scratch);
+      std::fill(slot_impulse.begin(), slot_impulse.end(), 0.);
 
       // Projected Jacobi sweeps: J_n >= 0 towards B.v >= required, then
       // Coulomb |J_t| <= mu J_n against the tangential velocity.
@@ -989,7 +934,6 @@ namespace pbx
             break;
         }
       write_slots(state);
-      keep_impulses(state.time_step);
       state.displacement->update_ghost_values();
 
       // Work of the impulses, J.(v^{n+1/2,+} + v^{n-1/2,+})/2: friction

@@ -10,7 +10,7 @@
 // (both sides slave and master) carries the impact. The ledger, kinetic +
 // heat + loss, is constant to round-off. With the sweeps run to round-off
 // the answers are exact to 1e-6; with the default stopping rule (Tolerance
-// 0.05 of the approach velocity) within that tolerance.
+// 0.05 of the approach velocity, at most 8 sweeps) within that tolerance.
 
 #include <pbx/contact/contact_surfaces.h>
 

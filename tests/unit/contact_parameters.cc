@@ -68,9 +68,9 @@ main()
               << laws.release_slip << ", sweeps " << laws.sweeps
               << ", tolerance " << laws.tolerance << "\n";
     check(laws.enabled && laws.search_margin == 0.25 &&
-            laws.release_slip == 0.5 && laws.sweeps == 16 &&
+            laws.release_slip == 0.5 && laws.sweeps == 8 &&
             laws.tolerance == 0.05,
-          "defaults: enabled, margin 0.25 h, release 0.5, at most 16 sweeps "
+          "defaults: enabled, margin 0.25 h, release 0.5, at most 8 sweeps "
           "to 5 %");
   }
   prm.enter_subsection("Contact");

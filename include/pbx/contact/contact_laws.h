@@ -36,7 +36,7 @@ namespace pbx
                            const unsigned int           sweeps = default_sweeps,
                            const double tolerance = default_tolerance);
 
-      static constexpr unsigned int default_sweeps    = 16;
+      static constexpr unsigned int default_sweeps    = 8;
       static constexpr double       default_tolerance = 0.05;
 
       /** Coulomb coefficient mu of interface type @p type. */

@@ -148,12 +148,12 @@ namespace pbx
      * each constraint uses the diagonal D = sum_i |B_i| S_i / m_i with
      * S_i = sum over the constraints at node i of |B_i| (mass splitting),
      * so a sweep never overshoots; each sweep is one exchange of ghost
-     * contributions, and the result does not depend on the partition. A
-     * contact found again (the same node pair, or the same slave on the
-     * same segment) starts from the impulses it took in the last step,
-     * scaled by the ratio of the steps; the sweeps stop when no velocity
-     * changed by more than ContactLaws::tolerance times the largest
-     * approach velocity of the step, or after ContactLaws::sweeps. The
+     * contributions, and the result does not depend on the partition. The
+     * sweeps start from zero impulses, so that they approach the solution
+     * from below and never push a contact apart; they stop when no
+     * velocity changed by more than ContactLaws::tolerance times the
+     * largest approach velocity of the step, or after ContactLaws::sweeps.
+     * The
      * sweeps work on copies of the velocities of the touched dofs in the
      * order the constraints meet them (slots), written back at the end.
      *
@@ -187,8 +187,7 @@ namespace pbx
      * Nothing is allocated until the first pair fails; then the free sides
      * are added. Each call costs O(registered faces + slaves x candidates)
      * for the detection and O(sweeps x active constraints) for the
-     * correction, with about one sweep per step once contacts persist; the
-     * mesh size does not enter.
+     * correction; the mesh size does not enter.
      */
     class ContactSurfaces
     {
@@ -372,9 +371,6 @@ namespace pbx
         double       jn = 0, jt = 0;         //!< accumulated impulses (N s/m)
         double       wn_before = 0;          //!< B.v^{n+1/2,-}
         double       wn_old = 0, wt_old = 0; //!< B.v^{n-1/2,+}
-        /** Node pair 2 r + pair, or slave_source + slave index: where its
-         * impulses are kept for the next step's first guess. */
-        unsigned int source;
 
         unsigned char type;
         /** Heat: side 0 or 1 of node i (which takes |w[i]| of that side's
@@ -430,8 +426,8 @@ namespace pbx
       void
       collect_slave_constraints(const StepState &state);
 
-      /** Fill in the velocities, the requirement and the first guess of the
-       * constraint just added to constraints. */
+      /** Fill in the velocities and the requirement of the constraint just
+       * added to constraints. */
       void
       finish_constraint(Constraint      &c,
                         const StepState &state,
@@ -504,10 +500,6 @@ namespace pbx
       std::vector<unsigned int> touched_slot; // per local dof, or invalid
       std::vector<double>       slot_velocity, slot_position, slot_inverse_mass,
         slot_impulse;
-      /** First guess of the slot impulses: those the same contacts took in
-       * the last step (start_from_kept()). */
-      std::vector<double> slot_guess;
-
       /** Add the impulses (@p jn, @p jt) of @p c to the slot values
        * @p impulse. */
       static void
@@ -538,25 +530,6 @@ namespace pbx
                  Vector              &scratch,
                  const bool           to_ghosts,
                  const Untouched     &untouched);
-
-      /** Constraint::source of a slave s: slave_source + s. */
-      static constexpr unsigned int slave_source = 1u << 31;
-
-      /**
-       * Impulses (J_n, J_t) of the last call's constraints by source (node
-       * pairs, slaves), the first guess of the sweeps when the same contact
-       * is found again, scaled by the ratio of the steps; zero elsewhere.
-       */
-      std::vector<std::array<double, 2>> pair_impulses, slave_impulses;
-      /** Master segment of each slave's kept impulse. */
-      std::vector<unsigned int> slave_impulse_master;
-      double                    impulse_step = 0; //!< dt of the kept impulses
-      /** First guess of constraint @p c from the kept impulses. */
-      void
-      start_from_kept(Constraint &c, const double dt) const;
-      /** Keep the impulses of this call's constraints. */
-      void
-      keep_impulses(const double dt);
 
       // Results of the last call
       StepLedger            ledger;
