@@ -118,7 +118,8 @@ namespace pbx
     }
 
     void
-    ContactSurfaces::register_face(const unsigned int k)
+    ContactSurfaces::register_face(const unsigned int k,
+                                   const double      *inverse_mass)
     {
       // Faces n_faces + g are the ghost layer's face g.
       const bool         is_ghost = k >= mesh.n_faces;
@@ -131,6 +132,8 @@ namespace pbx
       const double *tangent =
         is_ghost ? &mesh.ghost_face_tangent[2 * g] : &mesh.face_tangent[2 * k];
       pair_dofs.insert(pair_dofs.end(), d, d + 8);
+      for (unsigned int i = 0; i < 8; ++i)
+        pair_inverse_mass.push_back(inverse_mass[d[i]]);
       pair_tangent.push_back(tangent[0]);
       pair_tangent.push_back(tangent[1]);
       const double w =
@@ -346,7 +349,8 @@ namespace pbx
     }
 
     void
-    ContactSurfaces::register_pending(const double *u)
+    ContactSurfaces::register_pending(const double *u,
+                                      const double *inverse_mass)
     {
       if (pending.empty())
         return;
@@ -360,7 +364,7 @@ namespace pbx
           auto               it = face_index.find(k);
           if (it == face_index.end())
             {
-              register_face(k);
+              register_face(k, inverse_mass);
               it = face_index.find(k);
             }
           pair_flags[2 * it->second + entry % 2] |= failed_flag;
@@ -368,6 +372,20 @@ namespace pbx
       pending.clear();
       if (segments.size() == first_segment)
         return;
+      {
+        // New faces merge into the dof order of the pair constraints.
+        const unsigned int n_old = pair_order.size();
+        for (unsigned int r = n_old; r < pair_weight.size(); ++r)
+          pair_order.push_back(r);
+        const auto by_dof = [this](const unsigned int a, const unsigned int b) {
+          return pair_dofs[8 * a] < pair_dofs[8 * b];
+        };
+        std::sort(pair_order.begin() + n_old, pair_order.end(), by_dof);
+        std::inplace_merge(pair_order.begin(),
+                           pair_order.begin() + n_old,
+                           pair_order.end(),
+                           by_dof);
+      }
 
       if (!trees)
         {
@@ -414,28 +432,33 @@ namespace pbx
     void
     ContactSurfaces::finish_constraint(Constraint      &c,
                                        const StepState &state,
-                                       const double     held)
+                                       const double     held,
+                                       const double    *inverse_mass)
     {
-      const double *u    = state.displacement->begin();
-      const double *v    = state.velocity->begin();
-      const double *f    = state.force->begin();
-      const double *minv = state.inverse_mass->begin();
-      const double  dt   = state.time_step;
+      const double *u  = state.displacement->begin();
+      const double *v  = state.velocity->begin();
+      const double *f  = state.force->begin();
+      const double  dt = state.time_step;
+      double        minv[8];
+      for (unsigned int i = 0; i < c.n_nodes; ++i)
+        for (unsigned int k = 0; k < 2; ++k)
+          minv[2 * i + k] = inverse_mass != nullptr ?
+                              inverse_mass[2 * i + k] :
+                              state.inverse_mass->begin()[c.node[i][k]];
       c.wn_before = c.wn_old = c.wt_old = 0;
       for (unsigned int i = 0; i < c.n_nodes; ++i)
         {
           const unsigned int dx = c.node[i][0], dy = c.node[i][1];
           const double       vx = v[dx], vy = v[dy];
           // v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n
-          const double ox = vx - dt * f[dx] * minv[dx];
-          const double oy = vy - dt * f[dy] * minv[dy];
+          const double ox = vx - dt * f[dx] * minv[2 * i];
+          const double oy = vy - dt * f[dy] * minv[2 * i + 1];
           c.wn_before += c.w[i] * (c.nx * vx + c.ny * vy);
           c.wn_old += c.w[i] * (c.nx * ox + c.ny * oy);
           c.wt_old += c.w[i] * (c.tx * ox + c.ty * oy);
-          // S of the diagonals: |B| (normal and tangential) at the dof
-          const double weight = std::abs(c.w[i]);
-          const double b[2]   = {weight * (std::abs(c.nx) + std::abs(c.tx)),
-                                 weight * (std::abs(c.ny) + std::abs(c.ty))};
+          // k of the diagonals: the constraints at the node
+          const double one  = c.w[i] != 0. ? 1. : 0.;
+          const double b[2] = {one, one};
           for (unsigned int k = 0; k < 2; ++k)
             {
               const unsigned int d    = c.node[i][k];
@@ -446,7 +469,9 @@ namespace pbx
                   touched.push_back(d);
                   slot_velocity.push_back(v[d]);
                   slot_position.push_back(u[d]);
-                  slot_inverse_mass.push_back(minv[d]);
+                  slot_inverse_mass.push_back(minv[2 * i + k]);
+                  if (minv[2 * i + k] == 0.)
+                    prescribed_slots.push_back(slot);
                   slot_impulse.push_back(0.);
                 }
               slot_impulse[slot] += b[k];
@@ -464,7 +489,7 @@ namespace pbx
       const double *v       = state.velocity->begin();
       const double  dt      = state.time_step;
       const double  release = laws.release_slip;
-      for (unsigned int r = 0; r < pair_weight.size(); ++r)
+      for (const unsigned int r : pair_order)
         {
           unsigned char *flags = &pair_flags[2 * r];
           if (!((flags[0] | flags[1]) & failed_flag) ||
@@ -537,7 +562,10 @@ namespace pbx
               c.type     = type;
               c.phase[0] = pair_phase[2 * r];
               c.phase[1] = pair_phase[2 * r + 1];
-              finish_constraint(c, state, held);
+              finish_constraint(c,
+                                state,
+                                held,
+                                &pair_inverse_mass[8 * r + 4 * pair]);
               ++n_closed_pairs;
             }
         }
@@ -778,36 +806,38 @@ namespace pbx
                  });
       // The slots first; on one process the vectors are written once at
       // the end (write_slots()), in parallel at once, for the ghost exchange.
-      const bool shared  = scratch.get_partitioner()->n_mpi_processes() > 1;
-      double     largest = 0;
-      for (unsigned int k = 0; k < touched.size(); ++k)
+      // A ghost slot's sum is partial: its owner applies the total, which
+      // the ghost exchange below brings back.
+      for (const unsigned int k : prescribed_slots)
+        if (slot_impulse[k] != 0. && touched[k] < n_owned)
+          ledger.boundary_impulses.emplace_back(touched[k], slot_impulse[k]);
+      double             largest = 0;
+      const unsigned int n_slots = touched.size();
+      double *const      impulse = slot_impulse.data();
+      double *const      vel     = slot_velocity.data();
+      double *const      pos     = slot_position.data();
+      const double      *inverse = slot_inverse_mass.data();
+      for (unsigned int k = 0; k < n_slots; ++k)
         {
-          const double impulse = slot_impulse[k];
-          if (impulse == 0.)
-            continue;
-          slot_impulse[k]      = 0;
-          const unsigned int i = touched[k];
-          if (i >= n_owned)
-            continue;                     // its owner applies it
-          if (slot_inverse_mass[k] == 0.) // a prescribed component
-            ledger.boundary_impulses.emplace_back(i, impulse);
-          const double dv = impulse * slot_inverse_mass[k];
-          slot_velocity[k] += dv;
-          slot_position[k] += dt * dv;
+          const double dv = impulse[k] * inverse[k];
+          impulse[k]      = 0;
+          vel[k] += dv;
+          pos[k] += dt * dv;
           largest = std::max(largest, std::abs(dv));
-          if (shared)
-            {
-              v[i] = slot_velocity[k];
-              u[i] = slot_position[k];
-            }
         }
       largest_motion += dt * largest;
-      if (shared)
+      if (scratch.get_partitioner()->n_mpi_processes() > 1)
         {
+          for (unsigned int k = 0; k < n_slots; ++k)
+            if (touched[k] < n_owned)
+              {
+                v[touched[k]] = vel[k];
+                u[touched[k]] = pos[k];
+              }
           state.velocity->update_ghost_values();
-          for (unsigned int k = 0; k < touched.size(); ++k)
+          for (unsigned int k = 0; k < n_slots; ++k)
             if (touched[k] >= n_owned)
-              slot_velocity[k] = v[touched[k]];
+              vel[k] = v[touched[k]];
         }
     }
 
@@ -836,6 +866,7 @@ namespace pbx
       slot_velocity.clear();
       slot_position.clear();
       slot_inverse_mass.clear();
+      prescribed_slots.clear();
       slot_impulse.clear();
       touched_slot.resize(scratch.locally_owned_size() +
                             scratch.get_partitioner()->n_ghost_indices(),
@@ -854,7 +885,7 @@ namespace pbx
       if (active())
         {
           const double *u = state.displacement->begin();
-          register_pending(u);
+          register_pending(u, state.inverse_mass->begin());
           if (max_motion(u) > 0.5 * margin)
             rebuild_search(u);
           collect_pair_constraints(state);
@@ -878,55 +909,28 @@ namespace pbx
       sum_shared(sum, scratch, true, [](const unsigned int, const double) {});
       for (Constraint &c : constraints)
         {
-          c.diagonal_n = c.diagonal_t = 0;
+          c.diagonal = 0;
           for (unsigned int i = 0; i < c.n_nodes; ++i)
             {
               const unsigned int kx = c.node[i][0], ky = c.node[i][1];
-              const double       sx     = sum[kx] * slot_inverse_mass[kx];
-              const double       sy     = sum[ky] * slot_inverse_mass[ky];
-              const double       weight = std::abs(c.w[i]);
-              c.diagonal_n +=
-                weight * (std::abs(c.nx) * sx + std::abs(c.ny) * sy);
-              c.diagonal_t +=
-                weight * (std::abs(c.tx) * sx + std::abs(c.ty) * sy);
+              c.diagonal += c.w[i] * c.w[i] *
+                            std::max(sum[kx] * slot_inverse_mass[kx],
+                                     sum[ky] * slot_inverse_mass[ky]);
             }
+          c.inverse_diagonal = c.diagonal > 0 ? 1. / c.diagonal : 0.;
         }
       std::fill(slot_impulse.begin(), slot_impulse.end(), 0.);
 
-      // Projected Jacobi sweeps: J_n >= 0 towards B.v >= required, then
-      // Coulomb |J_t| <= mu J_n against the tangential velocity.
-      const double *v = slot_velocity.data();
+      // Projected Jacobi sweeps; the pair constraints come first.
+      const double *v       = slot_velocity.data();
+      double       *impulse = slot_impulse.data();
       for (unsigned int sweep = 0; sweep < laws.sweeps; ++sweep)
         {
           double change = 0;
           for (Constraint &c : constraints)
-            {
-              double wn = 0, wt = 0;
-              for (unsigned int i = 0; i < c.n_nodes; ++i)
-                {
-                  const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
-                  wn += c.w[i] * (c.nx * vx + c.ny * vy);
-                  wt += c.w[i] * (c.tx * vx + c.ty * vy);
-                }
-              double djn = 0, djt = 0;
-              if (c.diagonal_n > 0)
-                {
-                  djn = std::max(-c.jn, (c.required - wn) / c.diagonal_n);
-                  c.jn += djn;
-                }
-              if (c.diagonal_t > 0)
-                {
-                  const double limit = c.mu * c.jn;
-                  const double jt =
-                    std::min(limit, std::max(-limit, c.jt - wt / c.diagonal_t));
-                  djt  = jt - c.jt;
-                  c.jt = jt;
-                }
-              change = std::max(change,
-                                std::max(std::abs(djn) * c.diagonal_n,
-                                         std::abs(djt) * c.diagonal_t));
-              add_impulse(slot_impulse, c, djn, djt);
-            }
+            change = std::max(change,
+                              c.n_nodes == 2 ? sweep_one<2>(c, v, impulse) :
+                                               sweep_one<3>(c, v, impulse));
           apply_impulses(state, scratch);
           ++n_sweeps;
           if (dealii::Utilities::MPI::max(change, comm) <=

@@ -363,10 +363,10 @@ namespace pbx
         unsigned int node[4][2];
         double       w[4];
         double       nx, ny, tx, ty;
-        double       required;               //!< smallest B.v allowed (m/s)
-        double       gap;                    //!< g* (m)
-        double       diagonal_n = 0;         //!< D of the normal sweeps
-        double       diagonal_t = 0;         //!< D of the tangential sweeps
+        double       required;     //!< smallest B.v allowed (m/s)
+        double       gap;          //!< g* (m)
+        double       diagonal = 0; //!< D of the sweeps, normal and tangential
+        double       inverse_diagonal = 0;   //!< 1/D, 0 without mass
         double       mu;                     //!< Coulomb coefficient
         double       jn = 0, jt = 0;         //!< accumulated impulses (N s/m)
         double       wn_before = 0;          //!< B.v^{n+1/2,-}
@@ -382,10 +382,10 @@ namespace pbx
       struct SearchTrees;
 
       void
-      register_pending(const double *u);
+      register_pending(const double *u, const double *inverse_mass);
 
       void
-      register_face(const unsigned int face);
+      register_face(const unsigned int face, const double *inverse_mass);
 
       void
       add_free_sides();
@@ -427,11 +427,14 @@ namespace pbx
       collect_slave_constraints(const StepState &state);
 
       /** Fill in the velocities and the requirement of the constraint just
-       * added to constraints. */
+       * added to constraints. @p inverse_mass holds 1/m of its nodes' dofs
+       * in order (x, y of node 0, ...), or is null: then they are read from
+       * the state. */
       void
       finish_constraint(Constraint      &c,
                         const StepState &state,
-                        const double     held);
+                        const double     held,
+                        const double    *inverse_mass = nullptr);
 
       /**
        * Sum the slot impulses over the processes, apply M^-1 J to the
@@ -471,12 +474,19 @@ namespace pbx
       std::unordered_map<unsigned int, unsigned int> face_index;
       std::vector<unsigned int>                      pair_dofs;    // 8
       std::vector<double>                            pair_tangent; // 2
-      std::vector<double>                            pair_weight;
-      std::vector<unsigned char>                     pair_type;
-      std::vector<unsigned char>                     pair_phase; // 2
-      std::vector<unsigned char>                     pair_flags; // 2
-      std::vector<unsigned int>                      pair_slave_base;
-      std::vector<unsigned int>                      pair_segment_base;
+      /** 1/m of the eight dofs, kept with the face: the gathers of the
+       * constraints then stay in the contact arrays. */
+      std::vector<double>        pair_inverse_mass; // 8
+      std::vector<double>        pair_weight;
+      std::vector<unsigned char> pair_type;
+      std::vector<unsigned char> pair_phase; // 2
+      std::vector<unsigned char> pair_flags; // 2
+      std::vector<unsigned int>  pair_slave_base;
+      std::vector<unsigned int>  pair_segment_base;
+      /** The faces in the order of their first dof: the order in which the
+       * pair constraints are built, so that their gathers run through
+       * memory rather than jump (faces register in the order they fail). */
+      std::vector<unsigned int> pair_order;
 
       // Node-to-segment contact
       std::vector<Segment>                           segments;
@@ -498,22 +508,46 @@ namespace pbx
       // sweeps work on copies of their values in this order (slots)
       std::vector<unsigned int> touched;
       std::vector<unsigned int> touched_slot; // per local dof, or invalid
+      /** Slots of prescribed components (1/m = 0): their impulses are the
+       * supports' reactions. */
+      std::vector<unsigned int> prescribed_slots;
       std::vector<double>       slot_velocity, slot_position, slot_inverse_mass,
         slot_impulse;
-      /** Add the impulses (@p jn, @p jt) of @p c to the slot values
-       * @p impulse. */
-      static void
-      add_impulse(std::vector<double> &impulse,
-                  const Constraint    &c,
-                  const double         jn,
-                  const double         jt)
+      /**
+       * One projected Jacobi update of @p c against the slot velocities
+       * @p v, its impulse changes added to @p impulse; returns the largest
+       * velocity change it asks for. N is the node count (2 for a node
+       * pair, 3 for node-to-segment), fixed so that the loop unrolls.
+       */
+      template <unsigned int N>
+      static double
+      sweep_one(Constraint &c, const double *v, double *impulse)
       {
-        for (unsigned int i = 0; i < c.n_nodes; ++i)
+        double wn = 0, wt = 0;
+        for (unsigned int i = 0; i < N; ++i)
           {
-            impulse[c.node[i][0]] += c.w[i] * (jn * c.nx + jt * c.tx);
-            impulse[c.node[i][1]] += c.w[i] * (jn * c.ny + jt * c.ty);
+            const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
+            wn += c.w[i] * (c.nx * vx + c.ny * vy);
+            wt += c.w[i] * (c.tx * vx + c.ty * vy);
           }
+        // J_n >= 0 towards B.v >= required, then Coulomb |J_t| <= mu J_n
+        // against the tangential velocity.
+        const double djn =
+          std::max(-c.jn, (c.required - wn) * c.inverse_diagonal);
+        c.jn += djn;
+        const double limit = c.mu * c.jn;
+        const double jt =
+          std::min(limit, std::max(-limit, c.jt - wt * c.inverse_diagonal));
+        const double djt = jt - c.jt;
+        c.jt             = jt;
+        for (unsigned int i = 0; i < N; ++i)
+          {
+            impulse[c.node[i][0]] += c.w[i] * (djn * c.nx + djt * c.tx);
+            impulse[c.node[i][1]] += c.w[i] * (djn * c.ny + djt * c.ty);
+          }
+        return std::max(std::abs(djn), std::abs(djt)) * c.diagonal;
       }
+
       /** Scratch of sum_shared(). */
       std::vector<std::pair<unsigned int, double>> shared_totals;
 
