@@ -15,6 +15,8 @@ project(pbx-cfem CXX)
 # Shared, because models register themselves in static initializers.
 set(PBX_SOURCES
   source/cohesive/bilinear_law.cc
+  source/cohesive/cohesive_forces.cc
+  source/material/bulk_forces.cc
   source/material/bulk_law.cc
   source/material/neo_hookean.cc
   source/material/saint_venant_kirchhoff.cc

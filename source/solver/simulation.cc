@@ -363,53 +363,18 @@ namespace pbx
             }
       }
 
-      F.assign(4 * mesh.n_cells, 0);
-      for (unsigned int c = 0; c < mesh.n_cells; ++c)
-        F[4 * c] = F[4 * c + 3] = 1;
-      F_old = F;
-      P.assign(4 * mesh.n_cells, 0);
-      stored_energy.assign(mesh.n_cells, 0);
-      dissipation.assign(mesh.n_cells, 0);
-      cell_temperature.assign(mesh.n_cells, loading.initial_temperature);
-      // History only for laws that need it, contiguous per phase.
-      std::size_t n_history = 0;
-      for (unsigned int p = 0; p < 2; ++p)
-        {
-          history_begin[p] = n_history;
-          n_history += std::size_t(phases[p].law->n_history_values()) *
-                       (mesh.phase_begin[p + 1] - mesh.phase_begin[p]);
-        }
-      history.assign(n_history, 0);
-      for (unsigned int p = 0; p < 2; ++p)
-        {
-          const unsigned int nh = phases[p].law->n_history_values();
-          for (unsigned int c = mesh.phase_begin[p];
-               nh > 0 && c < mesh.phase_begin[p + 1];
-               ++c)
-            phases[p].law->initialize_history(
-              &history[history_begin[p] + nh * (c - mesh.phase_begin[p])]);
-        }
-      lambda_max.assign(2 * mesh.n_faces, 0);
+      bulk_forces.initialize(mesh,
+                             {{phases[0].law.get(), phases[1].law.get()}},
+                             loading.initial_temperature);
       // A pre-cracked specimen: faces failed at t = 0, in contact if contact
       // is on; their fracture energy is not part of the run's ledger.
-      energy_local.initial_fracture = {{0, 0, 0}};
-      for (unsigned int k = 0; k < mesh.n_faces; ++k)
-        {
-          const double *X = &mesh.face_vertices[4 * k];
-          if (!cohesive->initially_failed(0.5 * (X[0] + X[2]),
-                                          0.5 * (X[1] + X[3])))
-            continue;
-          lambda_max[2 * k] = lambda_max[2 * k + 1] = 1.;
-          energy_local.initial_fracture[mesh.face_type[k]] +=
-            2 * mesh.face_weight[k] *
-            cohesive->law(mesh.face_type[k]).dissipated_energy(1.);
-          if (contact)
-            for (unsigned int pair = 0; pair < 2; ++pair)
-              contact->register_failed_pair(k, pair);
-        }
+      energy_local.initial_fracture =
+        cohesive_forces.initialize(mesh, *cohesive);
+      if (contact)
+        for (const auto &[k, pair] : cohesive_forces.new_failures())
+          contact->register_failed_pair(k, pair);
       top_reaction.assign(mesh.top_dofs.size(), 0);
       top_increment.assign(mesh.top_dofs.size(), 0);
-      cumulative_dissipation.assign(mesh.n_cells, 0);
 
       // Stable step from the bulk and the cohesive stiffness.
       std::array<PhaseStiffness, 2> stiffness;
@@ -473,33 +438,20 @@ namespace pbx
       double       *f     = force.begin();
       force               = 0;
 
-      // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle.
-      std::swap(F, F_old);
-      // With it the largest bulk eigenvalue of the deformed cells, for the
-      // step control (theory.md).
-      constexpr unsigned int numbers_invalid = ~0u;
-      unsigned int           inverted_cell   = numbers_invalid;
-      double                 omega2          = 0;
-      worst_cell                             = numbers_invalid;
-      for (unsigned int c = 0; c < mesh.n_cells; ++c)
-        {
-          const unsigned int *d  = &mesh.cell_dofs[6 * c];
-          const double       *g  = &mesh.cell_gradients[6 * c];
-          double             *Fc = &F[4 * c];
-          Fc[0] = 1 + u[d[0]] * g[0] + u[d[2]] * g[2] + u[d[4]] * g[4];
-          Fc[1] = u[d[0]] * g[1] + u[d[2]] * g[3] + u[d[4]] * g[5];
-          Fc[2] = u[d[1]] * g[0] + u[d[3]] * g[2] + u[d[5]] * g[4];
-          Fc[3] = 1 + u[d[1]] * g[1] + u[d[3]] * g[3] + u[d[5]] * g[5];
-          if (!(Fc[0] * Fc[3] - Fc[1] * Fc[2] > 0) &&
-              inverted_cell == numbers_invalid)
-            inverted_cell = c;
-          const double w2 = step_control.omega2(c, Fc);
-          if (w2 > omega2)
-            {
-              omega2     = w2;
-              worst_cell = c;
-            }
-        }
+      // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle,
+      // and with it the largest bulk eigenvalue of the deformed cells, for
+      // the step control (theory.md).
+      const auto deformation =
+        bulk_forces.update_deformation(mesh,
+                                       u,
+                                       [this](const unsigned int c,
+                                              const double      *Fc) {
+                                         return step_control.omega2(c, Fc);
+                                       });
+      const unsigned int inverted_cell       = deformation.inverted_cell;
+      const double       omega2              = deformation.omega2;
+      worst_cell                             = deformation.worst_cell;
+      constexpr unsigned int numbers_invalid = Material::BulkForces::invalid;
 
       // An inverted cell (det F <= 0, or not finite) ends the run on every
       // process, with where and when. One reduction per step, which also
@@ -522,96 +474,25 @@ namespace pbx
       if (flags & 1)
         report_inverted_cell(inverted_cell);
 
-      // Stress by each phase's law, on its contiguous batch of cells.
-      double viscous = 0;
-      for (unsigned int p = 0; p < 2; ++p)
-        {
-          const unsigned int begin = mesh.phase_begin[p],
-                             end   = mesh.phase_begin[p + 1];
-          if (begin == end)
-            continue;
-          Material::CellBatch batch;
-          batch.n_cells     = end - begin;
-          batch.F           = &F[4 * begin];
-          batch.F_old       = &F_old[4 * begin];
-          batch.temperature = &cell_temperature[begin];
-          batch.history =
-            history.empty() ? nullptr : history.data() + history_begin[p];
-          batch.P             = &P[4 * begin];
-          batch.stored_energy = &stored_energy[begin];
-          batch.dissipation   = &dissipation[begin];
-          phases[p].law->update(step, batch);
-          if (phases[p].law->n_history_values() > 0)
-            for (unsigned int c = begin; c < end; ++c)
-              {
-                viscous += mesh.cell_area[c] * dissipation[c];
-                cumulative_dissipation[c] += dissipation[c];
-                if (heat)
-                  heat->add_cell_heat(c, mesh.cell_area[c] * dissipation[c]);
-              }
-        }
-      energy_local.viscous += viscous;
-
-      // f_a -= A P grad N_a
-      for (unsigned int c = 0; c < mesh.n_cells; ++c)
-        {
-          const unsigned int *d  = &mesh.cell_dofs[6 * c];
-          const double       *g  = &mesh.cell_gradients[6 * c];
-          const double       *Pc = &P[4 * c];
-          const double        A  = mesh.cell_area[c];
-          for (unsigned int a = 0; a < 3; ++a)
-            {
-              f[d[2 * a]] -= A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]);
-              f[d[2 * a + 1]] -= A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]);
-            }
-        }
+      // Stress by each phase's law, on its contiguous batch of cells; then
+      // f_a -= A P grad N_a.
+      energy_local.viscous +=
+        bulk_forces.update_stresses(mesh, step, heat.get());
+      bulk_forces.add_internal_forces(mesh, f);
 
       const auto cells_done = std::chrono::steady_clock::now();
       cell_seconds += std::chrono::duration<double>(cells_done - start).count();
 
-      // Cohesive faces: two node pairs each, Lobatto weight w = |face|/2, in
-      // the current frame of the face (Cohesive::FaceFrame): the tangent t
-      // follows the mid-surface, n = (-t_y, t_x) points from the minus to
-      // the plus side, and the separation is Delta = u+ - u- (the two nodes
-      // coincide in the reference configuration, periodic pairs included).
-      // The forces are the gradient of the face's energy, the turn of the
-      // frame (the moment) included.
-      double recoverable = 0, released = 0;
-      for (unsigned int k = 0; k < mesh.n_faces; ++k)
-        {
-          double *state = &lambda_max[2 * k];
-          if (Cohesive::BilinearLaw::failed(state[0]) &&
-              Cohesive::BilinearLaw::failed(state[1]))
-            continue; // failed: contact's business
-          const unsigned int          *d = &mesh.face_dofs[8 * k];
-          const Cohesive::FaceFrame    frame(u, d, &mesh.face_tangent[2 * k]);
-          const Cohesive::BilinearLaw &law = cohesive->law(mesh.face_type[k]);
-          const double                 w   = mesh.face_weight[k];
-          double                       moment = 0;
-          for (unsigned int pair = 0; pair < 2; ++pair)
-            {
-              double dn, dt_, tn, tt;
-              frame.separation(u, d, pair, dn, dt_);
-              const double old_state = state[pair];
-              law.traction(dn, dt_, state[pair], tn, tt);
-              if (!Cohesive::BilinearLaw::failed(old_state) &&
-                  Cohesive::BilinearLaw::failed(state[pair]))
-                {
-                  // The compression penalty goes with the failure: contact
-                  // holds the pair without storing energy.
-                  released += w * law.compression_energy(dn);
-                  if (contact)
-                    contact->register_failed_pair(k, pair); // hand over
-                }
-              moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt_);
-              if (with_energy)
-                recoverable += 0.5 * w * (tn * dn + tt * dt_);
-            }
-          frame.add_moment(f, d, moment);
-        }
-      energy_local.contact_loss += released;
+      // Cohesive faces (Cohesive::CohesiveForces); the pairs that failed
+      // are handed over to contact.
+      const auto faces =
+        cohesive_forces.add_forces<with_energy>(mesh, *cohesive, u, f);
+      if (contact)
+        for (const auto &[k, pair] : cohesive_forces.new_failures())
+          contact->register_failed_pair(k, pair);
+      energy_local.contact_loss += faces.released;
       if (with_energy)
-        energy_local.cohesive_recoverable = recoverable;
+        energy_local.cohesive_recoverable = faces.recoverable;
       face_seconds += std::chrono::duration<double>(
                         std::chrono::steady_clock::now() - cells_done)
                         .count();
@@ -744,7 +625,7 @@ namespace pbx
       // (operator splitting); the cell temperatures feed the WLF shift of the
       // following mechanical steps.
       if (heat && heat->advance(dt))
-        heat->cell_temperatures(cell_temperature);
+        heat->cell_temperatures(bulk_forces.temperatures());
       current_time = t_new;
       ++n_steps;
       adapt_time_step();
@@ -853,7 +734,9 @@ namespace pbx
           if (worst_cell != ~0u)
             {
               const double worst_ratio =
-                step_control.ratio(worst_cell, &F[4 * worst_cell]);
+                step_control.ratio(worst_cell,
+                                   bulk_forces.deformation_gradient(
+                                     worst_cell));
               const double *X = &mesh.cell_vertices[6 * worst_cell];
               mine            = {current_time,
                                  double(worst_cell >= mesh.phase_begin[1]),
@@ -889,7 +772,7 @@ namespace pbx
       if (cell != ~0u)
         {
           const double *X  = &mesh.cell_vertices[6 * cell];
-          const double *Fc = &F[4 * cell];
+          const double *Fc = bulk_forces.deformation_gradient(cell);
           mine             = {current_time,
                               double(cell >= mesh.phase_begin[1]),
                               (X[0] + X[2] + X[4]) / 3,

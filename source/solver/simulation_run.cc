@@ -88,17 +88,9 @@ namespace pbx
       const double *v = velocity.begin();
       for (std::size_t i = 0; i < inverse_mass.size(); ++i)
         e.kinetic += 0.5 * v[i] * v[i] / inverse_mass[i];
-      for (unsigned int c = 0; c < mesh.n_cells; ++c)
-        e.strain_energy += mesh.cell_area[c] * stored_energy[c];
+      e.strain_energy        = bulk_forces.strain_energy(mesh);
       e.cohesive_recoverable = energy_local.cohesive_recoverable;
-      for (unsigned int k = 0; k < mesh.n_faces; ++k)
-        {
-          const auto &law = cohesive->law(mesh.face_type[k]);
-          e.fracture[mesh.face_type[k]] +=
-            mesh.face_weight[k] *
-            (law.dissipated_energy(lambda_max[2 * k]) +
-             law.dissipated_energy(lambda_max[2 * k + 1]));
-        }
+      e.fracture             = cohesive_forces.fracture_energy(mesh, *cohesive);
       for (unsigned int t = 0; t < 3; ++t)
         e.fracture[t] -= energy_local.initial_fracture[t];
       e.viscous      = energy_local.viscous;
@@ -134,11 +126,9 @@ namespace pbx
     std::array<unsigned int, 3>
     Simulation::failed_faces() const
     {
-      std::vector<unsigned int> local(3, 0);
-      for (unsigned int k = 0; k < mesh.n_faces; ++k)
-        if (lambda_max[2 * k] >= 1. && lambda_max[2 * k + 1] >= 1.)
-          ++local[mesh.face_type[k]];
-      const auto global = sum_over_processes(local, comm);
+      const auto                counts = cohesive_forces.count_failed(mesh);
+      std::vector<unsigned int> local(counts.begin(), counts.end());
+      const auto                global = sum_over_processes(local, comm);
       return {{global[0], global[1], global[2]}};
     }
 
@@ -282,8 +272,9 @@ namespace pbx
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
         {
           const unsigned int i  = mesh.cell_active_index[c];
-          const double      *Fc = &F[4 * c], *Pc = &P[4 * c];
-          const double       J = Fc[0] * Fc[3] - Fc[1] * Fc[2];
+          const double      *Fc = bulk_forces.deformation_gradient(c),
+                       *Pc      = bulk_forces.stress(c);
+          const double J        = Fc[0] * Fc[3] - Fc[1] * Fc[2];
           // Cauchy stress sigma = P F^T / J, in-plane components.
           const double s00 = (Pc[0] * Fc[0] + Pc[1] * Fc[1]) / J;
           const double s11 = (Pc[2] * Fc[2] + Pc[3] * Fc[3]) / J;
@@ -294,18 +285,12 @@ namespace pbx
           von_mises[i] =
             std::sqrt(s00 * s00 - s00 * s11 + s11 * s11 + 3 * s01 * s01);
           phase[i]       = (c >= mesh.phase_begin[1]) ? 1 : 0;
-          temperature[i] = cell_temperature[c];
-          viscous[i]     = cumulative_dissipation[c];
+          temperature[i] = bulk_forces.temperatures()[c];
+          viscous[i]     = bulk_forces.cumulative_dissipation()[c];
         }
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
         {
-          const auto  &law = cohesive->law(mesh.face_type[k]).parameters();
-          const double d   = std::min(1.,
-                                    std::max(0.,
-                                             (std::max(lambda_max[2 * k],
-                                                       lambda_max[2 * k + 1]) -
-                                              law.eta0) /
-                                               (1 - law.eta0)));
+          const double d = cohesive_forces.damage(mesh, *cohesive, k);
           for (unsigned int s = 0; s < 2; ++s)
             if (mesh.face_cells[2 * k + s] >= 0)
               {
@@ -387,7 +372,7 @@ namespace pbx
       const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
       std::vector<unsigned int> failed;
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
-        if (lambda_max[2 * k] >= 1. && lambda_max[2 * k + 1] >= 1.)
+        if (cohesive_forces.face_failed(k))
           failed.push_back(k);
       const std::string stem =
         "cracks_" + dealii::Utilities::int_to_string(cycle, 4);

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -164,6 +165,14 @@ namespace pbx
       compression_energy(const double dn) const
       {
         return dn < 0 ? 0.5 * k0 * dn * dn : 0.;
+      }
+
+      /** Damage of a state, (lambda_max - eta0) / (1 - eta0) within [0, 1]:
+       * the softened fraction of the strength. */
+      inline double
+      damage(const double lambda_max) const
+      {
+        return std::min(1., std::max(0., (lambda_max - p.eta0) / (1 - p.eta0)));
       }
 
       /** Whether a state has failed for good. */

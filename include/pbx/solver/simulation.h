@@ -2,10 +2,12 @@
 #define pbx_solver_simulation_h
 
 #include <pbx/cohesive/bilinear_law.h>
+#include <pbx/cohesive/cohesive_forces.h>
 #include <pbx/contact/contact_laws.h>
 #include <pbx/contact/contact_surfaces.h>
 #include <pbx/contact/flat_mesh_view.h>
 #include <pbx/heat/temperature_field.h>
+#include <pbx/material/bulk_forces.h>
 #include <pbx/material/bulk_law.h>
 #include <pbx/mesh/crossed_mesh.h>
 #include <pbx/mesh/flat_mesh.h>
@@ -224,7 +226,7 @@ namespace pbx
       const std::vector<double> &
       face_states() const
       {
-        return lambda_max;
+        return cohesive_forces.states();
       }
 
       const Cohesive::CohesiveLaws &
@@ -362,17 +364,12 @@ namespace pbx
       /** Top dof -> index into top_dofs, and the contact impulses of the
        * step on each top dof as a force (N/m). */
       std::unordered_map<unsigned int, unsigned int> top_slot;
-      std::vector<double>                            F, F_old, P; // 4 per cell
-      std::vector<double>                            cell_temperature;
-      std::vector<double>        history; // per phase, contiguous
-      std::array<std::size_t, 2> history_begin = {{0, 0}};
-      std::vector<double>        stored_energy, dissipation; // per cell
-      std::vector<double>        lambda_max;                 // 2 per face
-      std::vector<double>        top_reaction;  // per top dof, at the last step
-      std::vector<double>        top_increment; // per top dof, scratch
-      std::vector<double>        cumulative_dissipation; // per cell (J/m^3)
-      std::vector<HistoryPoint>  history_points;         // rank 0
-      std::string                input_text;
+      Material::BulkForces                           bulk_forces;
+      Cohesive::CohesiveForces                       cohesive_forces;
+      std::vector<double>       top_reaction;   // per top dof, at the last step
+      std::vector<double>       top_increment;  // per top dof, scratch
+      std::vector<HistoryPoint> history_points; // rank 0
+      std::string               input_text;
 
       // Ledger (local sums, summed over processes on demand)
       EnergyLedger energy_local;

@@ -1,0 +1,117 @@
+#ifndef pbx_cohesive_cohesive_forces_h
+#define pbx_cohesive_cohesive_forces_h
+
+#include <pbx/cohesive/bilinear_law.h>
+#include <pbx/mesh/flat_mesh.h>
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace pbx
+{
+  namespace Cohesive
+  {
+    /**
+     * The cohesive faces of the time loop: the state lambda_max of the two
+     * node pairs of every face of a FlatMesh, and the face kernel that adds
+     * their forces.
+     *
+     * Each face has two node pairs, with the Lobatto weight w = |face|/2,
+     * in the current frame of the face (FaceFrame, shared with the contact
+     * module): the tangent t follows the mid-surface, n = (-t_y, t_x) points
+     * from the minus to the plus side, and the separation is
+     * Delta = u+ - u- (the two nodes coincide in the reference configuration,
+     * periodic pairs included). The forces are the gradient of the face's
+     * energy, the turn of the frame (the moment) included. A face whose two
+     * pairs have failed is skipped: it is the contact module's. The pairs
+     * that fail in a step are listed (new_failures()), so that whoever holds
+     * failed faces apart can take them over.
+     */
+    class CohesiveForces
+    {
+    public:
+      /** What a force evaluation adds to the ledger (J/m). */
+      struct StepEnergies
+      {
+        /** Compression energy of the pairs that failed in this evaluation:
+         * it goes with the failure (contact holds a failed pair without
+         * storing energy). */
+        double released = 0;
+        /** Elastic energy stored in the faces, if asked for. */
+        double recoverable = 0;
+      };
+
+      /**
+       * All faces of @p mesh intact, then those the laws fail at t = 0
+       * (CohesiveLaws::initially_failed()); these are in new_failures().
+       * Returns the fracture energy of the faces failed at t = 0 per
+       * interface type (J/m): it is not part of a run's ledger.
+       */
+      std::array<double, n_interface_types>
+      initialize(const Mesh::FlatMesh &mesh, const CohesiveLaws &laws);
+
+      /**
+       * Add the forces of the intact faces at the displacement @p u (local
+       * numbering, ghosts included) to @p f, and advance the face states.
+       * With @p with_energy, also the recoverable energy.
+       */
+      template <bool with_energy>
+      StepEnergies
+      add_forces(const Mesh::FlatMesh &mesh,
+                 const CohesiveLaws   &laws,
+                 const double         *u,
+                 double               *f);
+
+      /** (face, pair) of the pairs that failed in the last call of
+       * initialize() or add_forces(), in the order they failed. */
+      const std::vector<std::pair<unsigned int, unsigned int>> &
+      new_failures() const
+      {
+        return failures;
+      }
+
+      /** lambda_max of the two node pairs of every face. */
+      const std::vector<double> &
+      states() const
+      {
+        return lambda_max;
+      }
+
+      /** Whether both pairs of face @p k have failed. */
+      bool
+      face_failed(const unsigned int k) const
+      {
+        return BilinearLaw::failed(lambda_max[2 * k]) &&
+               BilinearLaw::failed(lambda_max[2 * k + 1]);
+      }
+
+      /** Damage of face @p k, the larger of its two pairs' (0 to 1). */
+      double
+      damage(const Mesh::FlatMesh &mesh,
+             const CohesiveLaws   &laws,
+             const unsigned int    k) const
+      {
+        const BilinearLaw &law = laws.law(mesh.face_type[k]);
+        return std::max(law.damage(lambda_max[2 * k]),
+                        law.damage(lambda_max[2 * k + 1]));
+      }
+
+      /** Fracture energy dissipated by this process's faces so far, per
+       * interface type (J/m), the faces failed at t = 0 included. */
+      std::array<double, n_interface_types>
+      fracture_energy(const Mesh::FlatMesh &mesh,
+                      const CohesiveLaws   &laws) const;
+
+      /** Failed faces of this process per interface type. */
+      std::array<unsigned int, n_interface_types>
+      count_failed(const Mesh::FlatMesh &mesh) const;
+
+    private:
+      std::vector<double>                                lambda_max;
+      std::vector<std::pair<unsigned int, unsigned int>> failures;
+    };
+  } // namespace Cohesive
+} // namespace pbx
+
+#endif

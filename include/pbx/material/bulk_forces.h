@@ -1,0 +1,155 @@
+#ifndef pbx_material_bulk_forces_h
+#define pbx_material_bulk_forces_h
+
+#include <pbx/material/bulk_law.h>
+#include <pbx/mesh/flat_mesh.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace pbx
+{
+  namespace Heat
+  {
+    class TemperatureField;
+  }
+
+  namespace Material
+  {
+    /**
+     * The bulk cells of the time loop: per linear triangle of a FlatMesh the
+     * deformation gradient F (at this and the last evaluation), the first
+     * Piola-Kirchhoff stress P, the stored energy and dissipation of its
+     * phase's law, the law's history and the cell temperature; and the three
+     * stages of a force evaluation: F from the displacement, the stress of
+     * each phase's law on its contiguous batch of cells, and the internal
+     * force f_a -= A P grad_X N_a.
+     */
+    class BulkForces
+    {
+    public:
+      static constexpr unsigned int invalid = ~0u;
+
+      /** What the deformation stage found on this process. */
+      struct Deformation
+      {
+        /** The first cell with det F <= 0 (or not finite), or invalid. */
+        unsigned int inverted_cell = invalid;
+        /** The largest per-cell eigenvalue bound (1/s^2) and its cell. */
+        double       omega2     = 0;
+        unsigned int worst_cell = invalid;
+      };
+
+      /**
+       * F = I, no stress, the laws' initial history, every cell at
+       * @p initial_temperature (K). @p laws are the laws of the binder
+       * (phase 0) and the grains (phase 1); they must outlive this object.
+       */
+      void
+      initialize(const Mesh::FlatMesh                 &mesh,
+                 const std::array<const BulkLaw *, 2> &laws,
+                 const double                          initial_temperature);
+
+      /**
+       * F = I + sum_a u_a (x) grad_X N_a of every cell at the displacement
+       * @p u (local numbering), the last one kept as F_old. @p omega2(c, F)
+       * is the eigenvalue bound of cell c at F (1/s^2), for the step control.
+       */
+      template <typename CellEigenvalue>
+      Deformation
+      update_deformation(const Mesh::FlatMesh &mesh,
+                         const double         *u,
+                         const CellEigenvalue &omega2)
+      {
+        std::swap(F, F_old);
+        Deformation result;
+        for (unsigned int c = 0; c < mesh.n_cells; ++c)
+          {
+            const unsigned int *d  = &mesh.cell_dofs[6 * c];
+            const double       *g  = &mesh.cell_gradients[6 * c];
+            double             *Fc = &F[4 * c];
+            Fc[0] = 1 + u[d[0]] * g[0] + u[d[2]] * g[2] + u[d[4]] * g[4];
+            Fc[1] = u[d[0]] * g[1] + u[d[2]] * g[3] + u[d[4]] * g[5];
+            Fc[2] = u[d[1]] * g[0] + u[d[3]] * g[2] + u[d[5]] * g[4];
+            Fc[3] = 1 + u[d[1]] * g[1] + u[d[3]] * g[3] + u[d[5]] * g[5];
+            if (!(Fc[0] * Fc[3] - Fc[1] * Fc[2] > 0) &&
+                result.inverted_cell == invalid)
+              result.inverted_cell = c;
+            const double w2 = omega2(c, Fc);
+            if (w2 > result.omega2)
+              {
+                result.omega2     = w2;
+                result.worst_cell = c;
+              }
+          }
+        return result;
+      }
+
+      /**
+       * The stress of every cell by its phase's law over @p step (s), at the
+       * current F. Returns the viscous dissipation of the step on this
+       * process (J/m); it is added per cell to the cumulative dissipation
+       * and, with @p heat, to the cells' heat.
+       */
+      double
+      update_stresses(const Mesh::FlatMesh   &mesh,
+                      const double            step,
+                      Heat::TemperatureField *heat);
+
+      /** f_a -= A P grad_X N_a for every cell. */
+      void
+      add_internal_forces(const Mesh::FlatMesh &mesh, double *f) const;
+
+      /** Stored energy of this process's cells (J/m). */
+      double
+      strain_energy(const Mesh::FlatMesh &mesh) const;
+
+      /** F of cell @p c, row major (F_xx, F_xy, F_yx, F_yy). */
+      const double *
+      deformation_gradient(const unsigned int c) const
+      {
+        return &F[4 * c];
+      }
+
+      /** P of cell @p c (Pa), row major. */
+      const double *
+      stress(const unsigned int c) const
+      {
+        return &P[4 * c];
+      }
+
+      /** Viscous dissipation per unit volume of every cell so far (J/m^3). */
+      const std::vector<double> &
+      cumulative_dissipation() const
+      {
+        return dissipated;
+      }
+
+      /** Cell temperatures (K): read by the laws, written by the heat
+       * module. */
+      std::vector<double> &
+      temperatures()
+      {
+        return temperature;
+      }
+
+      const std::vector<double> &
+      temperatures() const
+      {
+        return temperature;
+      }
+
+    private:
+      std::array<const BulkLaw *, 2> laws = {{nullptr, nullptr}};
+      std::vector<double>            F, F_old, P; // 4 per cell
+      std::vector<double>            temperature;
+      std::vector<double>            history; // per phase, contiguous
+      std::array<std::size_t, 2>     history_begin = {{0, 0}};
+      std::vector<double>            stored_energy, dissipation; // per cell
+      std::vector<double>            dissipated;                 // per cell
+    };
+  } // namespace Material
+} // namespace pbx
+
+#endif

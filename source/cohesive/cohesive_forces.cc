@@ -1,0 +1,108 @@
+#include <pbx/cohesive/cohesive_forces.h>
+#include <pbx/cohesive/face_frame.h>
+
+namespace pbx
+{
+  namespace Cohesive
+  {
+    std::array<double, n_interface_types>
+    CohesiveForces::initialize(const Mesh::FlatMesh &mesh,
+                               const CohesiveLaws   &laws)
+    {
+      lambda_max.assign(2 * mesh.n_faces, 0);
+      failures.clear();
+      // A pre-cracked specimen: faces failed at t = 0.
+      std::array<double, n_interface_types> initial{};
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        {
+          const double *X = &mesh.face_vertices[4 * k];
+          if (!laws.initially_failed(0.5 * (X[0] + X[2]), 0.5 * (X[1] + X[3])))
+            continue;
+          lambda_max[2 * k] = lambda_max[2 * k + 1] = 1.;
+          initial[mesh.face_type[k]] +=
+            2 * mesh.face_weight[k] *
+            laws.law(mesh.face_type[k]).dissipated_energy(1.);
+          for (unsigned int pair = 0; pair < 2; ++pair)
+            failures.emplace_back(k, pair);
+        }
+      return initial;
+    }
+
+    template <bool with_energy>
+    CohesiveForces::StepEnergies
+    CohesiveForces::add_forces(const Mesh::FlatMesh &mesh,
+                               const CohesiveLaws   &laws,
+                               const double         *u,
+                               double               *f)
+    {
+      failures.clear();
+      StepEnergies e;
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        {
+          double *state = &lambda_max[2 * k];
+          if (BilinearLaw::failed(state[0]) && BilinearLaw::failed(state[1]))
+            continue; // failed: contact's business
+          const unsigned int *d = &mesh.face_dofs[8 * k];
+          const FaceFrame     frame(u, d, &mesh.face_tangent[2 * k]);
+          const BilinearLaw  &law    = laws.law(mesh.face_type[k]);
+          const double        w      = mesh.face_weight[k];
+          double              moment = 0;
+          for (unsigned int pair = 0; pair < 2; ++pair)
+            {
+              double dn, dt, tn, tt;
+              frame.separation(u, d, pair, dn, dt);
+              const double old_state = state[pair];
+              law.traction(dn, dt, state[pair], tn, tt);
+              if (!BilinearLaw::failed(old_state) &&
+                  BilinearLaw::failed(state[pair]))
+                {
+                  e.released += w * law.compression_energy(dn);
+                  failures.emplace_back(k, pair);
+                }
+              moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt);
+              if (with_energy)
+                e.recoverable += 0.5 * w * (tn * dn + tt * dt);
+            }
+          frame.add_moment(f, d, moment);
+        }
+      return e;
+    }
+
+    template CohesiveForces::StepEnergies
+    CohesiveForces::add_forces<true>(const Mesh::FlatMesh &,
+                                     const CohesiveLaws &,
+                                     const double *,
+                                     double *);
+    template CohesiveForces::StepEnergies
+    CohesiveForces::add_forces<false>(const Mesh::FlatMesh &,
+                                      const CohesiveLaws &,
+                                      const double *,
+                                      double *);
+
+    std::array<double, n_interface_types>
+    CohesiveForces::fracture_energy(const Mesh::FlatMesh &mesh,
+                                    const CohesiveLaws   &laws) const
+    {
+      std::array<double, n_interface_types> e{};
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        {
+          const BilinearLaw &law = laws.law(mesh.face_type[k]);
+          e[mesh.face_type[k]] +=
+            mesh.face_weight[k] *
+            (law.dissipated_energy(lambda_max[2 * k]) +
+             law.dissipated_energy(lambda_max[2 * k + 1]));
+        }
+      return e;
+    }
+
+    std::array<unsigned int, n_interface_types>
+    CohesiveForces::count_failed(const Mesh::FlatMesh &mesh) const
+    {
+      std::array<unsigned int, n_interface_types> n{};
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        if (face_failed(k))
+          ++n[mesh.face_type[k]];
+      return n;
+    }
+  } // namespace Cohesive
+} // namespace pbx

@@ -1,0 +1,104 @@
+#include <pbx/heat/temperature_field.h>
+#include <pbx/material/bulk_forces.h>
+
+namespace pbx
+{
+  namespace Material
+  {
+    void
+    BulkForces::initialize(const Mesh::FlatMesh                 &mesh,
+                           const std::array<const BulkLaw *, 2> &phase_laws,
+                           const double initial_temperature)
+    {
+      laws = phase_laws;
+      F.assign(4 * mesh.n_cells, 0);
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        F[4 * c] = F[4 * c + 3] = 1;
+      F_old = F;
+      P.assign(4 * mesh.n_cells, 0);
+      stored_energy.assign(mesh.n_cells, 0);
+      dissipation.assign(mesh.n_cells, 0);
+      dissipated.assign(mesh.n_cells, 0);
+      temperature.assign(mesh.n_cells, initial_temperature);
+      // History only for laws that need it, contiguous per phase.
+      std::size_t n_history = 0;
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          history_begin[p] = n_history;
+          n_history += std::size_t(laws[p]->n_history_values()) *
+                       (mesh.phase_begin[p + 1] - mesh.phase_begin[p]);
+        }
+      history.assign(n_history, 0);
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          const unsigned int nh = laws[p]->n_history_values();
+          for (unsigned int c = mesh.phase_begin[p];
+               nh > 0 && c < mesh.phase_begin[p + 1];
+               ++c)
+            laws[p]->initialize_history(
+              &history[history_begin[p] + nh * (c - mesh.phase_begin[p])]);
+        }
+    }
+
+    double
+    BulkForces::update_stresses(const Mesh::FlatMesh   &mesh,
+                                const double            step,
+                                Heat::TemperatureField *heat)
+    {
+      double viscous = 0;
+      for (unsigned int p = 0; p < 2; ++p)
+        {
+          const unsigned int begin = mesh.phase_begin[p],
+                             end   = mesh.phase_begin[p + 1];
+          if (begin == end)
+            continue;
+          CellBatch batch;
+          batch.n_cells     = end - begin;
+          batch.F           = &F[4 * begin];
+          batch.F_old       = &F_old[4 * begin];
+          batch.temperature = &temperature[begin];
+          batch.history =
+            history.empty() ? nullptr : history.data() + history_begin[p];
+          batch.P             = &P[4 * begin];
+          batch.stored_energy = &stored_energy[begin];
+          batch.dissipation   = &dissipation[begin];
+          laws[p]->update(step, batch);
+          if (laws[p]->n_history_values() > 0)
+            for (unsigned int c = begin; c < end; ++c)
+              {
+                viscous += mesh.cell_area[c] * dissipation[c];
+                dissipated[c] += dissipation[c];
+                if (heat)
+                  heat->add_cell_heat(c, mesh.cell_area[c] * dissipation[c]);
+              }
+        }
+      return viscous;
+    }
+
+    void
+    BulkForces::add_internal_forces(const Mesh::FlatMesh &mesh, double *f) const
+    {
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        {
+          const unsigned int *d  = &mesh.cell_dofs[6 * c];
+          const double       *g  = &mesh.cell_gradients[6 * c];
+          const double       *Pc = &P[4 * c];
+          const double        A  = mesh.cell_area[c];
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              f[d[2 * a]] -= A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]);
+              f[d[2 * a + 1]] -= A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]);
+            }
+        }
+    }
+
+    double
+    BulkForces::strain_energy(const Mesh::FlatMesh &mesh) const
+    {
+      double e = 0;
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        e += mesh.cell_area[c] * stored_energy[c];
+      return e;
+    }
+  } // namespace Material
+} // namespace pbx
