@@ -282,5 +282,30 @@ namespace pbx
       top_dofs.erase(std::unique(top_dofs.begin(), top_dofs.end()),
                      top_dofs.end());
     }
+
+    void
+    FlatMesh::compute_masses(const std::array<double, 2> &density,
+                             const bool                   free_inverse)
+    {
+      mass.reinit(partitioner);
+      for (unsigned int p = 0; p < 2; ++p)
+        for (unsigned int c = phase_begin[p]; c < phase_begin[p + 1]; ++c)
+          for (unsigned int i = 0; i < 6; ++i)
+            mass.local_element(cell_dofs[6 * c + i]) =
+              density[p] * cell_area[c] / 3;
+      mass.update_ghost_values();
+      inverse_mass.resize(mass.locally_owned_size());
+      for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+        inverse_mass[i] = 1. / mass.local_element(i);
+      if (!free_inverse)
+        return;
+      free_inverse_mass.reinit(partitioner);
+      for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+        free_inverse_mass.local_element(i) = inverse_mass[i];
+      for (const auto *dofs : {&fixed_dofs, &top_dofs})
+        for (const unsigned int i : *dofs)
+          free_inverse_mass.local_element(i) = 0;
+      free_inverse_mass.update_ghost_values();
+    }
   } // namespace Mesh
 } // namespace pbx

@@ -313,30 +313,10 @@ namespace pbx
       displacement.reinit(mesh.partitioner);
       velocity.reinit(mesh.partitioner);
       force.reinit(mesh.partitioner);
-      mass.reinit(mesh.partitioner);
-
-      // Lumped mass rho A / 3 per DG node and component (row sums of the
-      // consistent P1 mass matrix).
-      for (unsigned int p = 0; p < 2; ++p)
-        for (unsigned int c = mesh.phase_begin[p]; c < mesh.phase_begin[p + 1];
-             ++c)
-          for (unsigned int i = 0; i < 6; ++i)
-            mass.local_element(mesh.cell_dofs[6 * c + i]) =
-              phases[p].density * mesh.cell_area[c] / 3;
-      mass.update_ghost_values();
-      inverse_mass.resize(mass.locally_owned_size());
-      for (unsigned int i = 0; i < inverse_mass.size(); ++i)
-        inverse_mass[i] = 1. / mass.local_element(i);
+      mesh.compute_masses({{phases[0].density, phases[1].density}},
+                          contact != nullptr);
       if (contact)
         {
-          // The corrector sees prescribed components as infinitely heavy.
-          contact_inverse_mass.reinit(mesh.partitioner);
-          for (unsigned int i = 0; i < inverse_mass.size(); ++i)
-            contact_inverse_mass.local_element(i) = inverse_mass[i];
-          for (const auto *dofs : {&mesh.fixed_dofs, &mesh.top_dofs})
-            for (const unsigned int i : *dofs)
-              contact_inverse_mass.local_element(i) = 0;
-          contact_inverse_mass.update_ghost_values();
           contact_scratch.reinit(mesh.partitioner);
           for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
             top_slot[mesh.top_dofs[k]] = k;
@@ -344,12 +324,12 @@ namespace pbx
       support_impulses.fill({0., 0.});
       // Free y components of owned nodes, for the support planes.
       {
-        std::vector<bool> prescribed(inverse_mass.size(), false);
+        std::vector<bool> prescribed(mesh.inverse_mass.size(), false);
         for (const auto *dofs : {&mesh.fixed_dofs, &mesh.top_dofs})
           for (const unsigned int i : *dofs)
             prescribed[i] = true;
         support_nodes.clear();
-        support_y.assign(inverse_mass.size(),
+        support_y.assign(mesh.inverse_mass.size(),
                          std::numeric_limits<double>::quiet_NaN());
         for (unsigned int c = 0; c < mesh.n_cells; ++c)
           for (unsigned int a = 0; a < 3; ++a)
@@ -387,7 +367,7 @@ namespace pbx
         }
       std::vector<double> cell_omega2;
       stable_step = estimate_stable_time_step(mesh,
-                                              mass,
+                                              mesh.mass,
                                               stiffness,
                                               *cohesive,
                                               &cell_omega2);
@@ -511,11 +491,12 @@ namespace pbx
     void
     Simulation::make_one_step(const bool with_energy, const double stop_time)
     {
-      const auto        step_start = std::chrono::steady_clock::now();
-      const std::size_t n_owned    = inverse_mass.size();
-      double           *u          = displacement.begin();
-      double           *v          = velocity.begin();
-      const double     *f          = force.begin();
+      const auto        step_start   = std::chrono::steady_clock::now();
+      const std::size_t n_owned      = mesh.inverse_mass.size();
+      const double     *inverse_mass = mesh.inverse_mass.data();
+      double           *u            = displacement.begin();
+      double           *v            = velocity.begin();
+      const double     *f            = force.begin();
       // The step: dt, or what is left before the stop time.
       const double remaining = stop_time - current_time;
       const double dt =
@@ -557,7 +538,7 @@ namespace pbx
               state.displacement = &displacement;
               state.velocity     = &velocity;
               state.force        = &force;
-              state.inverse_mass = &contact_inverse_mass;
+              state.inverse_mass = &mesh.free_inverse_mass;
               contact->correct(state, contact_scratch);
               contact_sweeps += contact->last_sweeps();
               const auto &ledger = contact->step_ledger();
@@ -608,7 +589,7 @@ namespace pbx
         {
           const unsigned int i = mesh.top_dofs[k];
           // m a = f + r
-          const double reaction = mass.local_element(i) * a_top - f[i];
+          const double reaction = mesh.mass.local_element(i) * a_top - f[i];
           work += 0.5 * du_top[k] * (top_reaction[k] + reaction);
           top_reaction[k] = reaction;
           v[i]            = v_top;
@@ -668,8 +649,8 @@ namespace pbx
           du = std::min(0., y_old) - y;
         else
           return;
-        const double v_old = v[i] - dt * f[i] * inverse_mass[i];
-        const double J     = mass.local_element(i) * du / dt;
+        const double v_old = v[i] - dt * f[i] * mesh.inverse_mass[i];
+        const double J     = mesh.mass.local_element(i) * du / dt;
         v[i] += du / dt;
         u[i] += du;
         // work of J on the node, J (v^{n+1/2,+} + v^{n-1/2,+})/2

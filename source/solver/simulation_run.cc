@@ -86,8 +86,8 @@ namespace pbx
       Energies e;
       e.external_work = energy_local.external_work;
       const double *v = velocity.begin();
-      for (std::size_t i = 0; i < inverse_mass.size(); ++i)
-        e.kinetic += 0.5 * v[i] * v[i] / inverse_mass[i];
+      for (std::size_t i = 0; i < mesh.inverse_mass.size(); ++i)
+        e.kinetic += 0.5 * v[i] * v[i] / mesh.inverse_mass[i];
       e.strain_energy        = bulk_forces.strain_energy(mesh);
       e.cohesive_recoverable = energy_local.cohesive_recoverable;
       e.fracture             = cohesive_forces.fracture_energy(mesh, *cohesive);

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/partitioner.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/la_parallel_vector.h>
 
 #include <array>
 #include <cstdint>
@@ -114,6 +115,26 @@ namespace pbx
       std::vector<unsigned int> fixed_dofs;
       /** Local indices of the y dofs moved by the impactor (top). */
       std::vector<unsigned int> top_dofs;
+
+      // ---- masses ----
+      /**
+       * Lumped masses rho A / 3 per DG node and component (row sums of the
+       * consistent P1 mass matrix) from the densities of the binder and the
+       * grains, @p density (kg/m^3); with @p free_inverse also
+       * free_inverse_mass.
+       */
+      void
+      compute_masses(const std::array<double, 2> &density,
+                     const bool                   free_inverse);
+
+      /** Mass per unit thickness of every dof (kg/m), owned and ghosts. */
+      dealii::LinearAlgebra::distributed::Vector<double> mass;
+      /** 1/m of the owned dofs. */
+      std::vector<double> inverse_mass;
+      /** 1/m on free components and 0 on prescribed ones (fixed_dofs and
+       * top_dofs), owned and ghosts: prescribed components are infinitely
+       * heavy for the contact corrector. Empty unless asked for. */
+      dealii::LinearAlgebra::distributed::Vector<double> free_inverse_mass;
     };
   } // namespace Mesh
 } // namespace pbx

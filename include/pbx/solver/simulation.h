@@ -356,11 +356,9 @@ namespace pbx
       double                  current_time          = 0;
       unsigned int            n_steps               = 0;
 
-      Vector              displacement, velocity, force, mass;
-      std::vector<double> inverse_mass; // owned dofs
-      /** With contact: 1/m on free components, 0 on prescribed ones (owned
-       * and ghost entries), and the corrector's scratch vector. */
-      Vector contact_inverse_mass, contact_scratch;
+      Vector displacement, velocity, force;
+      /** With contact: the corrector's scratch vector. */
+      Vector contact_scratch;
       /** Top dof -> index into top_dofs, and the contact impulses of the
        * step on each top dof as a force (N/m). */
       std::unordered_map<unsigned int, unsigned int> top_slot;
