@@ -8,13 +8,13 @@
 //                                  phase map) and exit
 //   pbx-cfem --print-parameters    print every parameter with its doc
 
+#include <pbx/base/parameter_file.h>
 #include <pbx/solver/simulation.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -30,17 +30,6 @@ namespace
               << "       pbx-cfem --print-parameters\n";
   }
 
-  std::string
-  read_file(const std::string &name)
-  {
-    std::ifstream in(name);
-    AssertThrow(in,
-                dealii::ExcMessage("Cannot open the parameter file <" + name +
-                                   ">."));
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
 } // namespace
 
 int
@@ -73,8 +62,11 @@ main(int argc, char **argv)
           return 2;
         }
       const std::string file = args.back();
-      const std::string text = read_file(file);
-      stage                  = "parsing " + file;
+      const std::string text = pbx::read_parameter_file(file);
+      if (root && !pbx::sets_anything(text))
+        std::cerr << "Warning: " << file
+                  << " sets no parameter: this is the default scene.\n";
+      stage = "parsing " + file;
       std::istringstream input(text);
       prm.parse_input(input, file);
       stage = "checking " + file;
@@ -94,15 +86,21 @@ main(int argc, char **argv)
       simulation.setup();
       stage = "running " + file;
       simulation.run();
+      // Stopped by SIGINT or SIGTERM: the results so far are written, and
+      // the exit status says so, as the shell's does for a killed process.
+      if (simulation.stop_signal() != 0)
+        return 128 + simulation.stop_signal();
     }
   catch (dealii::ExceptionBase &exc)
     {
       // The message alone: what the input problem is, no stack trace.
       if (root)
         {
-          std::cerr << "\nError while " << stage << ":\n";
-          exc.print_info(std::cerr);
-          std::cerr << "Aborting!" << std::endl;
+          std::ostringstream message;
+          exc.print_info(message);
+          std::cerr << "\nError while " << stage << ":\n"
+                    << pbx::shortened(message.str()) << "Aborting!"
+                    << std::endl;
         }
       return 1;
     }
@@ -110,7 +108,7 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "\nError while " << stage << ":\n"
-                  << exc.what() << "\nAborting!" << std::endl;
+                  << pbx::shortened(exc.what()) << "\nAborting!" << std::endl;
       return 1;
     }
   catch (...)

@@ -28,9 +28,9 @@ namespace pbx
       volatile std::sig_atomic_t interrupt_requested = 0;
 
       extern "C" void
-      on_interrupt(int)
+      on_interrupt(int signal)
       {
-        interrupt_requested = 1;
+        interrupt_requested = signal;
       }
 
       /** Round to @p digits significant digits (for test output). */
@@ -613,6 +613,7 @@ namespace pbx
       auto previous_int   = std::signal(SIGINT, on_interrupt);
       auto previous_term  = std::signal(SIGTERM, on_interrupt);
       interrupt_requested = 0;
+      stopped_by          = 0;
 
       dealii::Timer timer;
       write_history_row(stress_strain, energy);
@@ -660,11 +661,15 @@ namespace pbx
                             << "    " << std::defaultfloat << std::flush;
                   next_progress_wall = elapsed + 1.0;
                 }
-              if (n_steps % 64 == 0 &&
-                  dealii::Utilities::MPI::max(int(interrupt_requested), comm))
+              if (n_steps % 64 == 0)
                 {
-                  interrupted = true;
-                  break;
+                  stopped_by =
+                    dealii::Utilities::MPI::max(int(interrupt_requested), comm);
+                  if (stopped_by != 0)
+                    {
+                      interrupted = true;
+                      break;
+                    }
                 }
               const HistoryPoint &last = history_points.back();
               if (!std::isfinite(last.stress))

@@ -137,9 +137,18 @@ namespace pbx
       void
       setup();
 
-      /** The time loop with all output. */
+      /** The time loop with all output. A SIGINT or SIGTERM stops it after
+       * the results so far are written (stop_signal()). */
       void
       run();
+
+      /** The signal that stopped the last run() (SIGINT, SIGTERM), 0 if
+       * none did. */
+      int
+      stop_signal() const
+      {
+        return stopped_by;
+      }
 
       /** Run up to the end time without writing files (for tests). */
       void
@@ -376,6 +385,7 @@ namespace pbx
       // Wall time spent in the steps, and in their cell and face loops (s).
       double step_seconds = 0, cell_seconds = 0, face_seconds = 0,
              contact_seconds = 0;
+      int stopped_by         = 0; // see stop_signal()
       // Jacobi sweeps of the contact corrector, summed over the steps.
       unsigned long contact_sweeps = 0;
     };

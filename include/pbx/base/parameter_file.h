@@ -1,0 +1,35 @@
+#ifndef pbx_base_parameter_file_h
+#define pbx_base_parameter_file_h
+
+#include <cstddef>
+#include <string>
+
+namespace pbx
+{
+  /**
+   * The text of the parameter file @p name, checked before it is parsed:
+   * it must be a readable regular file (not a folder), and its `include`
+   * lines, followed as the parser follows them (paths relative to the
+   * working folder), must name readable files and must not come back to a
+   * file already on the chain (a file that includes itself would recurse
+   * without end) nor go deeper than 16 files. Throws with a message that
+   * names the files and the line.
+   */
+  std::string
+  read_parameter_file(const std::string &name);
+
+  /** Whether parameter text sets or includes anything (an empty file, or
+   * one with comments only, runs the defaults). */
+  bool
+  sets_anything(const std::string &text);
+
+  /**
+   * @p message with every line longer than @p max_line characters cut in
+   * the middle, saying how much was left out, so that an error about a huge
+   * value does not echo all of it.
+   */
+  std::string
+  shortened(const std::string &message, const std::size_t max_line = 240);
+} // namespace pbx
+
+#endif

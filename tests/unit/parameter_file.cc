@@ -1,0 +1,154 @@
+// Reading a parameter file, and how a run ends on a signal. A file that
+// includes itself (directly or through another), a folder, a missing
+// include and includes nested too deep are refused with a message naming
+// the files and the line; a chain of includes is read. An empty file is
+// told apart from one that sets something. Error messages with a huge
+// value are shortened. A SIGTERM during run() stops it with the results
+// written and stop_signal() = SIGTERM (pbx-cfem then exits with 128 + 15).
+
+#include <pbx/base/parameter_file.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "../simulation_helper.h"
+#include "../tests.h"
+
+using pbx_tests::check;
+
+namespace
+{
+  void
+  write(const std::string &name, const std::string &text)
+  {
+    std::ofstream(name) << text;
+  }
+
+  /** The error of read_parameter_file(@p name) on one line, or "". */
+  std::string
+  error_of(const std::string &name)
+  {
+    try
+      {
+        pbx::read_parameter_file(name);
+      }
+    catch (const std::exception &e)
+      {
+        std::string flat;
+        for (const char c : std::string(e.what()))
+          flat += c == '\n' ? ' ' : c;
+        return flat;
+      }
+    return "";
+  }
+
+  void
+  expect_error(const std::string              &what,
+               const std::string              &name,
+               const std::vector<std::string> &expected)
+  {
+    const std::string message = error_of(name);
+    bool              all     = !message.empty();
+    for (const std::string &e : expected)
+      all = all && message.find(e) != std::string::npos;
+    check(all, what + ": refused, naming " + expected.front());
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+
+  write("self.prm", "# a scene\ninclude self.prm\n");
+  expect_error("a file that includes itself",
+               "self.prm",
+               {"self.prm", "Line 2", "cycle"});
+
+  write("a.prm", "include b.prm\n");
+  write("b.prm", "subsection Time\n set End time = 1e-7\nend\ninclude a.prm\n");
+  expect_error("two files that include each other",
+               "a.prm",
+               {"b.prm", "Line 4", "a.prm", "cycle"});
+
+  std::filesystem::create_directories("a_folder");
+  expect_error("a folder", "a_folder", {"a_folder", "folder"});
+  write("includes_folder.prm", "include a_folder\n");
+  expect_error("an include of a folder",
+               "includes_folder.prm",
+               {"a_folder", "includes_folder.prm", "line 1"});
+  expect_error("a missing file", "missing.prm", {"missing.prm"});
+  write("includes_missing.prm", "\ninclude missing.prm\n");
+  expect_error("an include of a missing file",
+               "includes_missing.prm",
+               {"missing.prm", "line 2 of", "<includes_missing.prm>"});
+
+  for (unsigned int i = 0; i < 20; ++i)
+    write("deep_" + std::to_string(i) + ".prm",
+          "include deep_" + std::to_string(i + 1) + ".prm\n");
+  write("deep_20.prm", "\n");
+  expect_error("includes nested 20 deep", "deep_0.prm", {"deeper than 16"});
+
+  write("chain_0.prm", "include chain_1.prm\n# include chain_0.prm\n");
+  write("chain_1.prm", "  include   chain_2.prm  # the last\n");
+  write("chain_2.prm", "subsection Time\n set End time = 1e-7\nend\n");
+  check(error_of("chain_0.prm").empty(),
+        "a chain of three includes (and a commented-out self include) is "
+        "read");
+
+  check(!pbx::sets_anything(""), "an empty file sets nothing");
+  check(!pbx::sets_anything("# only a comment\n\n   \n# set x = 1\n"),
+        "comments set nothing");
+  check(pbx::sets_anything("subsection Time\n set End time = 1e-7\nend\n"),
+        "a set line sets something");
+  check(pbx::sets_anything("include chain_2.prm\n"),
+        "an include line may set something");
+
+  const std::string huge(100000, '7');
+  const std::string short_message =
+    pbx::shortened("The value <" + huge + "> is not a number.\nsecond line\n");
+  check(short_message.size() < 400 &&
+          short_message.find("characters left out") != std::string::npos &&
+          short_message.find("is not a number.") != std::string::npos &&
+          short_message.find("\nsecond line\n") != std::string::npos,
+        "a 100 kB value in a message is cut to its ends");
+  check(pbx::shortened("short\nlines\n") == "short\nlines\n",
+        "short lines are kept as they are");
+
+  // A SIGTERM during a long run.
+  {
+    const std::string out = "interrupted_run";
+    std::filesystem::remove_all(out);
+    pbx_tests::SimulationFromText s(
+      "subsection Geometry\n set Side length = 0.3e-3\n"
+      " set Element size = 30e-6\nend\n"
+      "subsection Microstructure\n set Type = uniform\nend\n"
+      "subsection Time\n set End time = 1e-3\nend\n"
+      "subsection Output\n set Directory = " +
+      out + "\n set Field interval = 0\n set Test mode = true\nend\n");
+    std::thread killer([] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      std::raise(SIGTERM);
+    });
+    // what the run prints depends on when the signal came: not compared
+    std::ostringstream quiet;
+    auto *const        console = std::cout.rdbuf(quiet.rdbuf());
+    s->run();
+    std::cout.rdbuf(console);
+    killer.join();
+    check(s->stop_signal() == SIGTERM, "SIGTERM stops the run");
+    check(s->time() < 1e-3, "before its end time");
+    std::ifstream summary(out + "/summary.txt");
+    std::string   text((std::istreambuf_iterator<char>(summary)),
+                     std::istreambuf_iterator<char>());
+    check(text.find("interrupted: yes") != std::string::npos,
+          "with the results so far written (interrupted: yes)");
+  }
+  return pbx_tests::exit_code();
+}
