@@ -71,19 +71,21 @@ main(int argc, char **argv)
       prm.parse_input(input, file);
       stage = "checking " + file;
       pbx::Solver::Simulation simulation(prm, MPI_COMM_WORLD, text);
+      if (microstructure_only)
+        {
+          simulation.write_microstructure();
+          return 0;
+        }
+      // The set-up makes the checks that need the mesh (the time step
+      // against the stable step, the number of steps); it writes nothing.
+      stage = "setting up " + file;
+      simulation.setup();
       if (validate)
         {
           if (root)
             std::cout << file << ": OK" << std::endl;
           return 0;
         }
-      if (microstructure_only)
-        {
-          simulation.write_microstructure();
-          return 0;
-        }
-      stage = "setting up " + file;
-      simulation.setup();
       stage = "running " + file;
       simulation.run();
       // Stopped by SIGINT or SIGTERM: the results so far are written, and

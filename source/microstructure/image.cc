@@ -299,6 +299,19 @@ namespace pbx
       target    = target_volume_fraction;
       // A pixel is grain when its gray value is above (bright) or below
       // (dark) the threshold; Otsu's threshold is the top of the dark class.
+      if (automatic)
+        {
+          const auto [darkest, brightest] =
+            std::minmax_element(image.pixels.begin(), image.pixels.end());
+          AssertThrow(*darkest != *brightest,
+                      dealii::ExcMessage(
+                        name + ": the image has a single gray value (" +
+                        std::to_string(int(*darkest)) + " of 255 in all " +
+                        std::to_string(image.pixels.size()) +
+                        " pixels), so it shows no grains and Threshold = "
+                        "auto has nothing to separate. Give an image of the "
+                        "microstructure."));
+        }
       threshold_value =
         (automatic ? otsu_threshold(image) + 0.5 : threshold * 255);
       is_grain.resize(image.pixels.size());
@@ -306,6 +319,17 @@ namespace pbx
         is_grain[i] = (bright ? image.pixels[i] > threshold_value :
                                 image.pixels[i] < threshold_value);
       original_fraction = pixel_volume_fraction();
+      {
+        std::ostringstream s;
+        s << name << ": with the threshold at gray " << threshold_value
+          << " of 255 (grain " << (bright ? "above" : "below")
+          << " it) every pixel is "
+          << (original_fraction > 0 ? "grain" : "binder")
+          << ". Set Threshold inside the image's gray range, or check "
+             "Grain side.";
+        AssertThrow(original_fraction > 0 && original_fraction < 1,
+                    dealii::ExcMessage(s.str()));
+      }
 
       if (target > 0)
         {

@@ -25,13 +25,64 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <unistd.h>
 
 namespace pbx
 {
   namespace Solver
   {
+    namespace
+    {
+      /** The message of a deal.II exception without the frame around it. */
+      std::string
+      message_of(const dealii::ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info(info);
+        std::string text = info.str();
+        text.erase(0, text.find_first_not_of(" \n"));
+        text.erase(text.find_last_not_of(" \n") + 1);
+        return text;
+      }
+
+      /**
+       * Refuse an Output/Directory that cannot become a writable folder,
+       * without creating anything: the path, or its closest existing
+       * ancestor, must be a writable folder. Decided on process 0 and
+       * thrown on every process alike.
+       */
+      void
+      check_output_directory(const std::string &directory, const MPI_Comm comm)
+      {
+        std::string problem;
+        if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+          {
+            namespace fs = std::filesystem;
+            std::error_code ec;
+            fs::path        path     = fs::absolute(directory, ec);
+            fs::path        existing = path;
+            while (!existing.empty() && !fs::exists(existing, ec) &&
+                   existing != existing.root_path())
+              existing = existing.parent_path();
+            if (fs::exists(path, ec) && !fs::is_directory(path, ec))
+              problem = "it exists and is not a folder";
+            else if (!fs::is_directory(existing, ec))
+              problem = "<" + existing.string() + "> is not a folder";
+            else if (access(existing.c_str(), W_OK | X_OK) != 0)
+              problem =
+                "the folder <" + existing.string() + "> cannot be written into";
+          }
+        problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+        AssertThrow(problem.empty(),
+                    dealii::ExcMessage("Output/Directory = " + directory +
+                                       " cannot hold the results: " + problem +
+                                       "."));
+      }
+    } // namespace
+
     // ---------------------------------------------------------------------
     // Parameters
     // ---------------------------------------------------------------------
@@ -74,7 +125,18 @@ namespace pbx
                   dealii::ExcMessage(phase_name +
                                      ": Density and Specific heat must be "
                                      "positive."));
-      law = Material::BulkLawFactory::create(prm.get("Bulk law"), prm);
+      const std::string law_name = prm.get("Bulk law");
+      try
+        {
+          law = Material::BulkLawFactory::create(law_name, prm);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          // Say which phase's law refused its parameters.
+          AssertThrow(false,
+                      dealii::ExcMessage(phase_name + " (Bulk law = " +
+                                         law_name + "): " + message_of(e)));
+        }
       prm.leave_subsection();
     }
 
@@ -159,6 +221,13 @@ namespace pbx
                         dealii::Patterns::Double(0.01, 1),
                         "Fraction of the stable step used with Time step = "
                         "auto (dimensionless).");
+      prm.declare_entry("Maximum steps",
+                        "1e7",
+                        dealii::Patterns::Double(0),
+                        "A run whose end time needs more steps than this is "
+                        "refused before it starts (a time step typed too "
+                        "small would run for days); 0: no limit. Raise it "
+                        "to insist (number of steps).");
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
@@ -201,6 +270,18 @@ namespace pbx
       loading.parse_parameters(prm);
       phases[0].parse_parameters(prm, "Binder");
       phases[1].parse_parameters(prm, "Grain");
+      for (const Phase &phase : phases)
+        try
+          {
+            phase.law->check_temperature(loading.initial_temperature);
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            std::ostringstream s;
+            s << "Loading/Initial temperature = " << loading.initial_temperature
+              << " K: " << message_of(e);
+            AssertThrow(false, dealii::ExcMessage(s.str()));
+          }
       cohesive = std::make_unique<Cohesive::CohesiveLaws>(prm);
       heat_parameters.parse_parameters(prm);
       contact_laws   = std::make_unique<Contact::ContactLaws>(prm);
@@ -212,6 +293,7 @@ namespace pbx
       end_time            = prm.get_double("End time");
       requested_time_step = prm.get("Time step");
       safety_factor       = prm.get_double("Safety factor");
+      maximum_steps       = prm.get_double("Maximum steps");
       prm.leave_subsection();
       if (requested_time_step != "auto")
         {
@@ -254,6 +336,7 @@ namespace pbx
       AssertThrow(history_interval > 0,
                   dealii::ExcMessage(
                     "Output/History interval must be positive (s)."));
+      check_output_directory(output_directory, comm);
 
       std::ostringstream text;
       prm.print_parameters(text, dealii::ParameterHandler::ShortText);
@@ -390,6 +473,17 @@ namespace pbx
             << " s or 'auto'.";
           AssertThrow(dt <= stable_step.combined, dealii::ExcMessage(s.str()));
         }
+      {
+        const double       n_estimated = std::ceil(end_time / dt * (1 - 1e-12));
+        std::ostringstream s;
+        s << "Time/End time = " << end_time << " s at a step of " << dt
+          << " s takes about " << n_estimated
+          << " steps, more than Time/Maximum steps = " << maximum_steps
+          << ". Use a larger step or 'auto', or raise Time/Maximum steps to "
+             "insist.";
+        AssertThrow(maximum_steps == 0 || n_estimated <= maximum_steps,
+                    dealii::ExcMessage(s.str()));
+      }
       // The deformation may shorten the step (StepSizeControl); a given
       // step counts as that fraction of the stable one.
       step_control.initialize(mesh,

@@ -582,25 +582,34 @@ namespace pbx
     Simulation::run()
     {
       const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+      // The output folder and the history files, on process 0; a failure
+      // stops every process alike.
+      std::ofstream stress_strain, energy;
+      std::string   problem;
+      if (root)
+        try
+          {
+            std::filesystem::create_directories(output_directory);
+            std::ofstream(output_directory + "/parameters.prm")
+              << (input_text.empty() ? prm_text : input_text);
+            std::ofstream(output_directory + "/parameters_used.prm")
+              << prm_text;
+            stress_strain.open(output_directory + "/stress_strain.csv");
+            energy.open(output_directory + "/energy.csv");
+            if (!stress_strain || !energy)
+              problem = "cannot write into it";
+          }
+        catch (const std::exception &e)
+          {
+            problem = e.what();
+          }
+      problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+      AssertThrow(problem.empty(),
+                  dealii::ExcMessage("Output/Directory = " + output_directory +
+                                     ": " + problem));
       write_microstructure();
       if (root)
         {
-          std::filesystem::create_directories(output_directory);
-          std::ofstream(output_directory + "/parameters.prm")
-            << (input_text.empty() ? prm_text : input_text);
-          std::ofstream(output_directory + "/parameters_used.prm") << prm_text;
-        }
-      MPI_Barrier(comm);
-
-      std::ofstream stress_strain, energy;
-      if (root)
-        {
-          stress_strain.open(output_directory + "/stress_strain.csv");
-          energy.open(output_directory + "/energy.csv");
-          AssertThrow(stress_strain && energy,
-                      dealii::ExcMessage(
-                        "Cannot write into Output/Directory <" +
-                        output_directory + ">."));
           stress_strain << std::setprecision(10) << "time,strain,stress\n";
           energy << std::setprecision(10)
                  << "time,external_work,kinetic,strain_energy,"

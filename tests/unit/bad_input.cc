@@ -1,10 +1,14 @@
 // Bad input stops before anything is computed, with a message that names
 // the entry: an unknown entry (a misspelt name), a negative element size, an
-// unknown bulk law, and a time step above the stable bound (refused with the
-// bound). Each error is caught and its message checked, so a crash or a run
-// that goes ahead fails the test.
+// unknown bulk law, a time step above the stable bound (refused with the
+// bound), a phase's law refusing its moduli (the phase named), an initial
+// temperature at the binder's WLF limit, an output folder that is a file or
+// lies inside one, and a step so small that the run would take days
+// (Time/Maximum steps). Each error is caught and its message checked, so a
+// crash or a run that goes ahead fails the test.
 
 #include <exception>
+#include <fstream>
 #include <string>
 
 #include "../simulation_helper.h"
@@ -59,7 +63,28 @@ main(int argc, char **argv)
      "subsection Microstructure\n set Type = uniform\nend\n"
      "subsection Time\n set Time step = 2e-9\nend\n"
      "subsection Output\n set Test mode = true\nend\n",
-     {"Time/Time step = 2e-09 s exceeds the stable step", "6.64892e-10 s"}}};
+     {"Time/Time step = 2e-09 s exceeds the stable step", "6.64892e-10 s"}},
+    {"a grain law that refuses its moduli",
+     "subsection Grain\n subsection saint venant-kirchhoff\n"
+     "  set Young's modulus = 0\n end\nend\n",
+     {"Grain", "saint venant-kirchhoff", "E > 0"}},
+    {"an initial temperature below the binder's WLF limit",
+     "subsection Loading\n set Initial temperature = 150\nend\n",
+     {"Loading/Initial temperature = 150 K", "WLF limit", "182 K"}},
+    {"an output folder that is a file",
+     "subsection Output\n set Directory = a_file\nend\n",
+     {"Output/Directory = a_file", "not a folder"}},
+    {"an output folder inside a file",
+     "subsection Output\n set Directory = a_file/results\nend\n",
+     {"Output/Directory = a_file/results", "a_file>", "is not a"}},
+    {"a time step that would take days",
+     "subsection Geometry\n set Side length = 0.3e-3\n"
+     " set Element size = 30e-6\nend\n"
+     "subsection Microstructure\n set Type = uniform\nend\n"
+     "subsection Time\n set Time step = 1e-15\nend\n"
+     "subsection Output\n set Test mode = true\nend\n",
+     {"takes about 4e+09 steps", "Time/Maximum steps = 1e+07"}}};
+  std::ofstream("a_file") << "not a folder\n";
   for (const Case &c : cases)
     {
       const std::string message = error_of(c.text);

@@ -1,7 +1,9 @@
 // Bad input stops with a message that says what is wrong and what would
-// work: a missing image, a file that is not an image, a corrupt PNG, a bad
-// threshold, a volume fraction the shape cannot reach, grains too large for
-// the square, a minimum diameter below the element size.
+// work: a missing image, a file that is not an image, a corrupt PNG, an
+// image of a single gray value (flat, or one pixel), a threshold that makes
+// every pixel grain or binder, a bad threshold, a volume fraction the shape
+// cannot reach, grains too large for the square, a minimum diameter below the
+// element size.
 
 #include <pbx/microstructure/gray_image.h>
 
@@ -97,6 +99,39 @@ main()
                "image",
                {{"File", "truncated.pgm"}},
                {"Cannot decode the PGM", "Give a PNG"});
+
+  {
+    pbx::Microstructure::GrayImage flat;
+    flat.width = flat.height = 64;
+    flat.pixels.assign(64 * 64, 128);
+    flat.write_png("flat_gray.png");
+    pbx::Microstructure::GrayImage dot;
+    dot.width = dot.height = 1;
+    dot.pixels.assign(1, 40);
+    dot.write_png("one_pixel.png");
+    pbx::Microstructure::GrayImage two;
+    two.width = two.height = 64;
+    two.pixels.assign(64 * 64, 60);
+    for (unsigned int i = 0; i < two.pixels.size(); i += 2)
+      two.pixels[i] = 100;
+    two.write_png("two_grays.png");
+  }
+  expect_error("flat gray image",
+               "image",
+               {{"File", "flat_gray.png"}},
+               {"single gray value (128 of 255 in all 4096 pixels)"});
+  expect_error("one-pixel image",
+               "image",
+               {{"File", "one_pixel.png"}},
+               {"single gray value (40 of 255 in all 1 pixels)"});
+  expect_error("threshold above every gray value",
+               "image",
+               {{"File", "two_grays.png"}, {"Threshold", "0.9"}},
+               {"every pixel is binder", "Set Threshold"});
+  expect_error("threshold below every gray value",
+               "image",
+               {{"File", "two_grays.png"}, {"Threshold", "0.1"}},
+               {"every pixel is grain", "Set Threshold"});
 
   expect_error("bad threshold",
                "image",

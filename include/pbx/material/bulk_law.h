@@ -87,6 +87,14 @@ namespace pbx
         (void)history;
       }
 
+      /** Throw, saying why, if the law cannot be used at @p temperature
+       * (K). The default accepts every temperature. */
+      virtual void
+      check_temperature(const double temperature) const
+      {
+        (void)temperature;
+      }
+
       /**
        * Advance the cells of the batch over a step of length @p time_step
        * (s): compute the stress at the new deformation and update history.

@@ -198,6 +198,13 @@ namespace pbx
       double
       lowest_temperature() const;
 
+      /** Throws as shift_factor() does at or below lowest_temperature(). */
+      void
+      check_temperature(const double temperature) const override
+      {
+        shift_factor(temperature);
+      }
+
       /**
        * Shear relaxation modulus G(t) = G_inf + sum G_i exp(-t/(tau_i A_T))
        * (Pa) at @p time (s) after a step, at @p temperature (K).

@@ -317,6 +317,7 @@ namespace pbx
       double                                          end_time;
       std::string                                     requested_time_step;
       double                                          safety_factor;
+      double                                          maximum_steps;
       double                                          history_interval;
       double                                          field_interval;
       bool                                            test_mode;
