@@ -5,8 +5,11 @@
 // temperature at the binder's WLF limit, an output folder that is a file or
 // lies inside one, and a step so small that the run would take days
 // (Time/Maximum steps). Each error is caught and its message checked, so a
-// crash or a run that goes ahead fails the test.
+// crash or a run that goes ahead fails the test. On two processes every
+// process must refuse alike: one that went on would wait for the other in
+// the set-up and the test would hang.
 
+#include <cctype>
 #include <exception>
 #include <fstream>
 #include <string>
@@ -29,9 +32,20 @@ namespace
       }
     catch (const std::exception &e)
       {
+        // one line, each run of white space (deal.II wraps long messages)
+        // one space
         std::string flat;
+        bool        space = false;
         for (const char c : std::string(e.what()))
-          flat += c == '\n' ? ' ' : c;
+          if (std::isspace(static_cast<unsigned char>(c)))
+            space = true;
+          else
+            {
+              if (space && !flat.empty())
+                flat += ' ';
+              flat += c;
+              space = false;
+            }
         return flat;
       }
     return "";
@@ -42,6 +56,8 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    std::cout.setstate(std::ios::failbit); // rank 0 prints
   struct Case
   {
     std::string              name, text;
@@ -76,7 +92,7 @@ main(int argc, char **argv)
      {"Output/Directory = a_file", "not a folder"}},
     {"an output folder inside a file",
      "subsection Output\n set Directory = a_file/results\nend\n",
-     {"Output/Directory = a_file/results", "a_file>", "is not a"}},
+     {"Output/Directory = a_file/results", "a_file> is not a folder"}},
     {"a time step that would take days",
      "subsection Geometry\n set Side length = 0.3e-3\n"
      " set Element size = 30e-6\nend\n"
