@@ -1,6 +1,7 @@
 // The run driver of Simulation: the loop over steps with its history, field
 // and summary output, the progress line and the set-up report.
 
+#include <pbx/base/atomic_file.h>
 #include <pbx/microstructure/statistics.h>
 #include <pbx/solver/simulation.h>
 
@@ -342,8 +343,9 @@ namespace pbx
       solution_records.emplace_back(current_time, name);
       if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
         {
-          std::ofstream pvd(output_directory + "/solution.pvd");
+          std::ostringstream pvd;
           dealii::DataOutBase::write_pvd_record(pvd, solution_records);
+          write_atomically(output_directory + "/solution.pvd", pvd.str());
         }
       write_cracks(cycle);
       if (heat)
@@ -432,8 +434,9 @@ namespace pbx
                 << dealii::Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
           out << "</PUnstructuredGrid>\n</VTKFile>\n";
           crack_records.emplace_back(current_time, stem + ".pvtu");
-          std::ofstream pvd(output_directory + "/cracks.pvd");
+          std::ostringstream pvd;
           dealii::DataOutBase::write_pvd_record(pvd, crack_records);
+          write_atomically(output_directory + "/cracks.pvd", pvd.str());
         }
     }
 
@@ -533,7 +536,7 @@ namespace pbx
         << "\n"
         << "contact_ms_per_step: "
         << 1e3 * contact_seconds / std::max(1u, n_steps) << "\n";
-      std::ofstream(output_directory + "/summary.txt") << s.str();
+      write_atomically(output_directory + "/summary.txt", s.str());
 
       if (test_mode)
         {

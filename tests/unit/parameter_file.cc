@@ -4,7 +4,8 @@
 // the files and the line; a chain of includes is read. An empty file is
 // told apart from one that sets something. Error messages with a huge
 // value are shortened. A SIGTERM during run() stops it with the results
-// written and stop_signal() = SIGTERM (pbx-cfem then exits with 128 + 15).
+// written and stop_signal() = SIGTERM (pbx-cfem then exits with 128 + 15);
+// summary.txt and the .pvd records are in place, no partial file left.
 
 #include <pbx/base/parameter_file.h>
 
@@ -149,6 +150,12 @@ main(int argc, char **argv)
                      std::istreambuf_iterator<char>());
     check(text.find("interrupted: yes") != std::string::npos,
           "with the results so far written (interrupted: yes)");
+    // summary.txt and the .pvd records are written whole, then renamed
+    bool whole = true;
+    for (const std::string name : {"summary.txt", "solution.pvd", "cracks.pvd"})
+      whole = whole && std::filesystem::exists(out + "/" + name) &&
+              !std::filesystem::exists(out + "/" + name + ".tmp");
+    check(whole, "summary.txt and the .pvd files in place, no partial files");
   }
   return pbx_tests::exit_code();
 }
