@@ -39,10 +39,24 @@ main(int argc, char **argv)
   const bool                               root =
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   std::string stage = "reading the parameters";
+  // For the line of an entry a check after parsing refuses.
+  std::string file, text, declared;
+  bool        parsed = false;
+  const auto  where  = [&](const std::string &message) {
+    const std::string line = parsed && stage.rfind("running", 0) != 0 ?
+                                 pbx::where_set(message, declared, text, file) :
+                                 std::string();
+    return line.empty() ? line : "    " + line + "\n";
+  };
   try
     {
       dealii::ParameterHandler prm;
       pbx::Solver::Simulation::declare_parameters(prm);
+      {
+        std::ostringstream s;
+        prm.print_parameters(s, dealii::ParameterHandler::ShortText);
+        declared = s.str();
+      }
 
       const std::vector<std::string> args(argv + 1, argv + argc);
       if (args.size() == 1 && args[0] == "--print-parameters")
@@ -61,15 +75,16 @@ main(int argc, char **argv)
             print_usage();
           return 2;
         }
-      const std::string file = args.back();
-      const std::string text = pbx::read_parameter_file(file);
+      file = args.back();
+      text = pbx::read_parameter_file(file);
       if (root && !pbx::sets_anything(text))
         std::cerr << "Warning: " << file
                   << " sets no parameter: this is the default scene.\n";
       stage = "parsing " + file;
       std::istringstream input(text);
       prm.parse_input(input, file);
-      stage = "checking " + file;
+      parsed = true;
+      stage  = "checking " + file;
       pbx::Solver::Simulation simulation(prm, MPI_COMM_WORLD, text);
       if (microstructure_only)
         {
@@ -101,8 +116,8 @@ main(int argc, char **argv)
           std::ostringstream message;
           exc.print_info(message);
           std::cerr << "\nError while " << stage << ":\n"
-                    << pbx::shortened(message.str()) << "Aborting!"
-                    << std::endl;
+                    << pbx::shortened(message.str()) << where(message.str())
+                    << "Aborting!" << std::endl;
         }
       return 1;
     }
@@ -110,7 +125,8 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "\nError while " << stage << ":\n"
-                  << pbx::shortened(exc.what()) << "\nAborting!" << std::endl;
+                  << pbx::shortened(exc.what()) << "\n"
+                  << where(exc.what()) << "Aborting!" << std::endl;
       return 1;
     }
   catch (...)

@@ -2,6 +2,8 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -122,6 +124,100 @@ namespace pbx
             return true;
       }
     return false;
+  }
+
+  namespace
+  {
+    /** @p s with each run of white space one space, trimmed. */
+    std::string
+    collapsed(const std::string &s)
+    {
+      std::string result;
+      bool        space = false;
+      for (const char c : s)
+        if (std::isspace(static_cast<unsigned char>(c)))
+          space = true;
+        else
+          {
+            if (space && !result.empty())
+              result += ' ';
+            result += c;
+            space = false;
+          }
+      return result;
+    }
+
+    /** Every "set" line of parameter text as (path "A/B/Entry", line). */
+    std::vector<std::pair<std::string, unsigned int>>
+    settings_of(const std::string &text)
+    {
+      std::vector<std::pair<std::string, unsigned int>> result;
+      std::vector<std::string>                          sections;
+      std::istringstream                                in(text);
+      std::string                                       line;
+      unsigned int                                      number = 0;
+      while (std::getline(in, line))
+        {
+          ++number;
+          const auto hash = line.find('#');
+          if (hash != std::string::npos)
+            line.erase(hash);
+          line = collapsed(line);
+          if (line.rfind("subsection ", 0) == 0)
+            sections.push_back(line.substr(11));
+          else if (line == "end" && !sections.empty())
+            sections.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              const auto  equal = line.find('=');
+              std::string name  = collapsed(
+                line.substr(4,
+                            equal == std::string::npos ? std::string::npos :
+                                                          equal - 4));
+              std::string path;
+              for (const std::string &section : sections)
+                path += section + "/";
+              result.emplace_back(path + name, number);
+            }
+        }
+      return result;
+    }
+  } // namespace
+
+  std::string
+  where_set(const std::string &message,
+            const std::string &declared,
+            const std::string &text,
+            const std::string &file)
+  {
+    const std::string flat = collapsed(message);
+    // The declared path the message names first (the longer one where two
+    // start at the same place).
+    std::string named;
+    std::size_t first = std::string::npos;
+    for (const auto &[path, line] : settings_of(declared))
+      {
+        (void)line;
+        const auto        slash = path.rfind('/');
+        const std::string colon_form =
+          slash == std::string::npos ?
+            path :
+            path.substr(0, slash) + ": " + path.substr(slash + 1);
+        const std::size_t at = std::min(flat.find(path), flat.find(colon_form));
+        if (at != std::string::npos &&
+            (at < first || (at == first && path.size() > named.size())))
+          {
+            first = at;
+            named = path;
+          }
+      }
+    if (named.empty())
+      return "";
+    for (const auto &[path, line] : settings_of(text))
+      if (path == named)
+        return "(" + named + " is set on line " + std::to_string(line) +
+               " of " + file + ".)";
+    return "(" + file + " does not set " + named + ": its default applies.)";
   }
 
   std::string

@@ -476,7 +476,7 @@ namespace pbx
       {
         const double       n_estimated = std::ceil(end_time / dt * (1 - 1e-12));
         std::ostringstream s;
-        s << "Time/End time = " << end_time << " s at a step of " << dt
+        s << "Time/Time step = " << dt << " s: Time/End time = " << end_time
           << " s takes about " << n_estimated
           << " steps, more than Time/Maximum steps = " << maximum_steps
           << ". Use a larger step or 'auto', or raise Time/Maximum steps to "

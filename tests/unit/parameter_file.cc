@@ -3,9 +3,11 @@
 // include and includes nested too deep are refused with a message naming
 // the files and the line; a chain of includes is read. An empty file is
 // told apart from one that sets something. Error messages with a huge
-// value are shortened. A SIGTERM during run() stops it with the results
-// written and stop_signal() = SIGTERM (pbx-cfem then exits with 128 + 15);
-// summary.txt and the .pvd records are in place, no partial file left.
+// value are shortened. The line of an entry that a check after parsing
+// names is found (Section/Entry or Section: Entry). A SIGTERM during run()
+// stops it with the results written and stop_signal() = SIGTERM (pbx-cfem then
+// exits with 128 + 15); summary.txt and the .pvd records are in place, no
+// partial file left.
 
 #include <pbx/base/parameter_file.h>
 
@@ -121,6 +123,39 @@ main(int argc, char **argv)
         "a 100 kB value in a message is cut to its ends");
   check(pbx::shortened("short\nlines\n") == "short\nlines\n",
         "short lines are kept as they are");
+
+  // The line of an entry a check after parsing names.
+  {
+    const std::string declared =
+      "subsection Time\n  set End time = 4e-6\n  set Time step = auto\nend\n"
+      "subsection Contact\n  set Tolerance = 0.05\n  subsection Laws\n"
+      "    set Friction coefficient = 0.5\n  end\nend\n";
+    const std::string text = "# scene\nsubsection Time\n"
+                             "  set   End time   = 1e-6 # short\nend\n"
+                             "subsection Contact\n subsection Laws\n"
+                             "  set Friction coefficient = -1\n end\nend\n";
+    check(pbx::where_set("Time/End time must be positive (s).",
+                         declared,
+                         text,
+                         "s.prm") ==
+            "(Time/End time is set on line 3 of s.prm.)",
+          "an entry named as Section/Entry: its line");
+    check(pbx::where_set("Contact/Laws: Friction coefficient must be >= 0.",
+                         declared,
+                         text,
+                         "s.prm") ==
+            "(Contact/Laws/Friction coefficient is set on line 7 of s.prm.)",
+          "an entry named as Section: Entry, in a nested subsection");
+    check(pbx::where_set("Time/Time step = 1e-15 s: Time/End time = 4e-6 s",
+                         declared,
+                         text,
+                         "s.prm") ==
+            "(s.prm does not set Time/Time step: its default applies.)",
+          "of two entries the first named; an entry left at its default");
+    check(pbx::where_set("The mesh is too coarse.", declared, text, "s.prm")
+            .empty(),
+          "a message that names no entry: nothing");
+  }
 
   // A SIGTERM during a long run.
   {

@@ -30,6 +30,21 @@ namespace pbx
    */
   std::string
   shortened(const std::string &message, const std::size_t max_line = 240);
+
+  /**
+   * Where an error message points into the parameter file: if @p message
+   * names an entry of @p declared (parameter text as
+   * ParameterHandler::print_parameters() writes it, ShortText) as
+   * "Section/Entry" or "Section: Entry", the line of @p file (its text
+   * @p text) that sets it, as "(Time/Time step is set on line 3 of
+   * scene.prm.)", or that the file does not set it; "" if the message names
+   * no entry. Of several, the one named first.
+   */
+  std::string
+  where_set(const std::string &message,
+            const std::string &declared,
+            const std::string &text,
+            const std::string &file);
 } // namespace pbx
 
 #endif
