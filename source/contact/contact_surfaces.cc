@@ -86,6 +86,8 @@ namespace pbx
                                  const std::array<double, 4>       &X,
                                  const unsigned char                phase)
     {
+      for (const unsigned int dof : dofs)
+        slot_of(dof);
       segments.push_back({dofs, X, phase});
       return segments.size() - 1;
     }
@@ -118,8 +120,7 @@ namespace pbx
     }
 
     void
-    ContactSurfaces::register_face(const unsigned int k,
-                                   const double      *inverse_mass)
+    ContactSurfaces::register_face(const unsigned int k)
     {
       // Faces n_faces + g are the ghost layer's face g.
       const bool         is_ghost = k >= mesh.n_faces;
@@ -132,8 +133,6 @@ namespace pbx
       const double *tangent =
         is_ghost ? &mesh.ghost_face_tangent[2 * g] : &mesh.face_tangent[2 * k];
       pair_dofs.insert(pair_dofs.end(), d, d + 8);
-      for (unsigned int i = 0; i < 8; ++i)
-        pair_inverse_mass.push_back(inverse_mass[d[i]]);
       pair_tangent.push_back(tangent[0]);
       pair_tangent.push_back(tangent[1]);
       const double w =
@@ -179,6 +178,8 @@ namespace pbx
       const unsigned int plus  = add_segment({{d[2], d[3], d[6], d[7]}},
                                             {{X[0], X[1], X[2], X[3]}},
                                             phase_plus);
+      for (unsigned int i = 0; i < 8; ++i)
+        pair_slots.push_back(touched_slot[d[i]]);
       // Slaves a-, b-, a+, b+.
       pair_slave_base.push_back(slaves.size());
       add_slave(minus, 1, 2 * r);
@@ -349,8 +350,7 @@ namespace pbx
     }
 
     void
-    ContactSurfaces::register_pending(const double *u,
-                                      const double *inverse_mass)
+    ContactSurfaces::register_pending(const double *u)
     {
       if (pending.empty())
         return;
@@ -364,7 +364,7 @@ namespace pbx
           auto               it = face_index.find(k);
           if (it == face_index.end())
             {
-              register_face(k, inverse_mass);
+              register_face(k);
               it = face_index.find(k);
             }
           pair_flags[2 * it->second + entry % 2] |= failed_flag;
@@ -432,61 +432,64 @@ namespace pbx
     void
     ContactSurfaces::finish_constraint(Constraint      &c,
                                        const StepState &state,
-                                       const double     held,
-                                       const double    *inverse_mass)
+                                       const double     held)
     {
-      const double *u  = state.displacement->begin();
-      const double *v  = state.velocity->begin();
-      const double *f  = state.force->begin();
-      const double  dt = state.time_step;
-      double        minv[8];
-      for (unsigned int i = 0; i < c.n_nodes; ++i)
-        for (unsigned int k = 0; k < 2; ++k)
-          minv[2 * i + k] = inverse_mass != nullptr ?
-                              inverse_mass[2 * i + k] :
-                              state.inverse_mass->begin()[c.node[i][k]];
+      const double *v     = slot_velocity.data();
+      const double *v_old = slot_old_velocity.data();
       c.wn_before = c.wn_old = c.wt_old = 0;
       for (unsigned int i = 0; i < c.n_nodes; ++i)
         {
-          const unsigned int dx = c.node[i][0], dy = c.node[i][1];
-          const double       vx = v[dx], vy = v[dy];
-          // v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n
-          const double ox = vx - dt * f[dx] * minv[2 * i];
-          const double oy = vy - dt * f[dy] * minv[2 * i + 1];
+          const unsigned int kx = c.node[i][0], ky = c.node[i][1];
+          const double       vx = v[kx], vy = v[ky];
+          const double       ox = v_old[kx], oy = v_old[ky];
           c.wn_before += c.w[i] * (c.nx * vx + c.ny * vy);
           c.wn_old += c.w[i] * (c.nx * ox + c.ny * oy);
           c.wt_old += c.w[i] * (c.tx * ox + c.ty * oy);
           // k of the diagonals: the constraints at the node
-          const double one  = c.w[i] != 0. ? 1. : 0.;
-          const double b[2] = {one, one};
-          for (unsigned int k = 0; k < 2; ++k)
-            {
-              const unsigned int d    = c.node[i][k];
-              unsigned int      &slot = touched_slot[d];
-              if (slot == invalid)
-                {
-                  slot = touched.size();
-                  touched.push_back(d);
-                  slot_velocity.push_back(v[d]);
-                  slot_position.push_back(u[d]);
-                  slot_inverse_mass.push_back(minv[2 * i + k]);
-                  if (minv[2 * i + k] == 0.)
-                    prescribed_slots.push_back(slot);
-                  slot_impulse.push_back(0.);
-                }
-              slot_impulse[slot] += b[k];
-              c.node[i][k] = slot;
-            }
+          const double one = c.w[i] != 0. ? 1. : 0.;
+          slot_impulse[kx] += one;
+          slot_impulse[ky] += one;
         }
       // g(u* + dt dv) = g* + dt B.dv >= held
-      c.required = c.wn_before + (held - c.gap) / dt;
+      c.required = c.wn_before + (held - c.gap) / state.time_step;
+    }
+
+    void
+    ContactSurfaces::gather_slots(const StepState &state)
+    {
+      const double      *u    = state.displacement->begin();
+      const double      *v    = state.velocity->begin();
+      const double      *f    = state.force->begin();
+      const double      *minv = state.inverse_mass->begin();
+      const double       dt   = state.time_step;
+      const unsigned int n    = touched.size();
+      for (unsigned int k = slot_inverse_mass.size(); k < n; ++k)
+        {
+          slot_inverse_mass.push_back(minv[touched[k]]);
+          if (slot_inverse_mass[k] == 0.)
+            prescribed_slots.push_back(k);
+        }
+      slot_velocity.resize(n);
+      slot_position.resize(n);
+      slot_old_velocity.resize(n);
+      slot_impulse.assign(n, 0.);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const unsigned int d = touched[k];
+          slot_velocity[k]     = v[d];
+          slot_position[k]     = u[d];
+          // v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n
+          slot_old_velocity[k] = v[d] - dt * f[d] * slot_inverse_mass[k];
+        }
     }
 
     void
     ContactSurfaces::collect_pair_constraints(const StepState &state)
     {
-      const double *u       = state.displacement->begin();
-      const double *v       = state.velocity->begin();
+      // The positions and velocities of the slots: the same values as the
+      // vectors', in compact arrays.
+      const double *u       = slot_position.data();
+      const double *v       = slot_velocity.data();
       const double  dt      = state.time_step;
       const double  release = laws.release_slip;
       for (const unsigned int r : pair_order)
@@ -495,7 +498,7 @@ namespace pbx
           if (!((flags[0] | flags[1]) & failed_flag) ||
               ((flags[0] & released_flag) && (flags[1] & released_flag)))
             continue;
-          const unsigned int *d = &pair_dofs[8 * r];
+          const unsigned int *d = &pair_slots[8 * r];
           // The face at the predicted positions, and where a pair
           // penetrates at the start of the step (u^n = u* - dt v^{n+1/2}),
           // on a local copy of its eight dofs.
@@ -562,10 +565,7 @@ namespace pbx
               c.type     = type;
               c.phase[0] = pair_phase[2 * r];
               c.phase[1] = pair_phase[2 * r + 1];
-              finish_constraint(c,
-                                state,
-                                held,
-                                &pair_inverse_mass[8 * r + 4 * pair]);
+              finish_constraint(c, state, held);
               ++n_closed_pairs;
             }
         }
@@ -692,6 +692,9 @@ namespace pbx
           c.phase[0] = sl.phase;
           c.phase[1] = m.phase;
           sl.master  = best;
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int k = 0; k < 2; ++k)
+              c.node[i][k] = touched_slot[c.node[i][k]];
           finish_constraint(c, state, held);
           ++n_closed_slaves;
         }
@@ -860,14 +863,6 @@ namespace pbx
     {
       ledger = StepLedger();
       constraints.clear();
-      for (const unsigned int d : touched)
-        touched_slot[d] = invalid;
-      touched.clear();
-      slot_velocity.clear();
-      slot_position.clear();
-      slot_inverse_mass.clear();
-      prescribed_slots.clear();
-      slot_impulse.clear();
       touched_slot.resize(scratch.locally_owned_size() +
                             scratch.get_partitioner()->n_ghost_indices(),
                           invalid);
@@ -885,9 +880,10 @@ namespace pbx
       if (active())
         {
           const double *u = state.displacement->begin();
-          register_pending(u, state.inverse_mass->begin());
+          register_pending(u);
           if (max_motion(u) > 0.5 * margin)
             rebuild_search(u);
+          gather_slots(state);
           collect_pair_constraints(state);
           collect_slave_constraints(state);
         }

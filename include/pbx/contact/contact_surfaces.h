@@ -154,8 +154,9 @@ namespace pbx
      * velocity changed by more than ContactLaws::tolerance times the
      * largest approach velocity of the step, or after ContactLaws::sweeps.
      * The
-     * sweeps work on copies of the velocities of the touched dofs in the
-     * order the constraints meet them (slots), written back at the end.
+     * constraints and the sweeps work on compact copies (slots) of u and v
+     * of the dofs of the contact surfaces, gathered at the start and
+     * written back at the end of each correction.
      *
      * <h3>Energy</h3>
      * An impulse J at the half step of velocity Verlet does the work
@@ -231,8 +232,8 @@ namespace pbx
       void
       correct(const StepState &state, Vector &scratch);
 
-      /** Local indices (x and y, owned or ghost, each once) of the nodes in
-       * the constraints of the last correct(): all it may have moved. */
+      /** Local indices (x and y, owned or ghost, each once) of the nodes of
+       * the contact surfaces: all that correct() may move. */
       const std::vector<unsigned int> &
       touched_dofs() const
       {
@@ -382,10 +383,10 @@ namespace pbx
       struct SearchTrees;
 
       void
-      register_pending(const double *u, const double *inverse_mass);
+      register_pending(const double *u);
 
       void
-      register_face(const unsigned int face, const double *inverse_mass);
+      register_face(const unsigned int face);
 
       void
       add_free_sides();
@@ -427,14 +428,30 @@ namespace pbx
       collect_slave_constraints(const StepState &state);
 
       /** Fill in the velocities and the requirement of the constraint just
-       * added to constraints. @p inverse_mass holds 1/m of its nodes' dofs
-       * in order (x, y of node 0, ...), or is null: then they are read from
-       * the state. */
+       * added to constraints (its nodes given by their slots), and count it
+       * at its slots for the diagonals. */
       void
       finish_constraint(Constraint      &c,
                         const StepState &state,
-                        const double     held,
-                        const double    *inverse_mass = nullptr);
+                        const double     held);
+
+      /** Copy u, v and v^{n-1/2,+} of every slot from the state, 1/m of new
+       * ones, and zero the slot impulses. */
+      void
+      gather_slots(const StepState &state);
+
+      /** The slot of local dof @p dof, made if it has none. */
+      unsigned int
+      slot_of(const unsigned int dof)
+      {
+        unsigned int &slot = touched_slot[dof];
+        if (slot == invalid)
+          {
+            slot = touched.size();
+            touched.push_back(dof);
+          }
+        return slot;
+      }
 
       /**
        * Sum the slot impulses over the processes, apply M^-1 J to the
@@ -474,9 +491,8 @@ namespace pbx
       std::unordered_map<unsigned int, unsigned int> face_index;
       std::vector<unsigned int>                      pair_dofs;    // 8
       std::vector<double>                            pair_tangent; // 2
-      /** 1/m of the eight dofs, kept with the face: the gathers of the
-       * constraints then stay in the contact arrays. */
-      std::vector<double>        pair_inverse_mass; // 8
+      /** Slots of the eight dofs of each face (pair_dofs in slots). */
+      std::vector<unsigned int>  pair_slots; // 8
       std::vector<double>        pair_weight;
       std::vector<unsigned char> pair_type;
       std::vector<unsigned char> pair_phase; // 2
@@ -502,10 +518,13 @@ namespace pbx
       std::unordered_map<unsigned int, unsigned int> tracked_index;
       unsigned int                                   n_rebuilds = 0;
 
-      // The step's constraints and the dofs they touch
+      // The step's constraints
       std::vector<Constraint> constraints;
-      // dofs, owned or ghost, in the order the constraints meet them; the
-      // sweeps work on copies of their values in this order (slots)
+      // Every dof, owned or ghost, of a contact surface (the segments' dofs,
+      // which include the slaves'), in the order the surfaces registered;
+      // the constraints and the sweeps work on copies of their values in
+      // this order (slots), gathered at the start of each correction and
+      // written back at its end
       std::vector<unsigned int> touched;
       std::vector<unsigned int> touched_slot; // per local dof, or invalid
       /** Slots of prescribed components (1/m = 0): their impulses are the
@@ -513,6 +532,8 @@ namespace pbx
       std::vector<unsigned int> prescribed_slots;
       std::vector<double>       slot_velocity, slot_position, slot_inverse_mass,
         slot_impulse;
+      /** v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n of each slot. */
+      std::vector<double> slot_old_velocity;
       /**
        * One projected Jacobi update of @p c against the slot velocities
        * @p v, its impulse changes added to @p impulse; returns the largest
