@@ -358,6 +358,12 @@ namespace pbx
        */
       struct Constraint
       {
+        /** User-provided, so that constraints.emplace_back() does not zero
+         * all 192 bytes before the members below are set (only the first
+         * n_nodes entries of the arrays are ever read). */
+        Constraint()
+        {}
+
         unsigned int n_nodes = 0;
         /** (x, y) local dof indices of each node; from finish_constraint()
          * on, their slots in touched. */
