@@ -11,9 +11,54 @@
 
 namespace pbx
 {
+  std::string
+  collapse_white_space(const std::string &s)
+  {
+    std::string result;
+    bool        space = false;
+    for (const char c : s)
+      if (std::isspace(static_cast<unsigned char>(c)))
+        space = true;
+      else
+        {
+          if (space && !result.empty())
+            result += ' ';
+          result += c;
+          space = false;
+        }
+    return result;
+  }
+
   namespace
   {
     constexpr unsigned int maximum_include_depth = 16;
+
+    /** @p action(line number, line) for every line of parameter text, its
+     * comment cut off and its white space collapsed; blank lines left out. */
+    template <typename Action>
+    void
+    for_each_line(const std::string &text, const Action &action)
+    {
+      std::istringstream in(text);
+      std::string        line;
+      unsigned int       number = 0;
+      while (std::getline(in, line))
+        {
+          ++number;
+          const auto hash = line.find('#');
+          if (hash != std::string::npos)
+            line.erase(hash);
+          line = collapse_white_space(line);
+          if (!line.empty())
+            action(number, line);
+        }
+    }
+
+    bool
+    starts_with_word(const std::string &line, const std::string &word)
+    {
+      return line.rfind(word + " ", 0) == 0;
+    }
 
     std::string
     text_of(const std::string &name, const std::string &named_by)
@@ -38,26 +83,12 @@ namespace pbx
     includes_of(const std::string &text)
     {
       std::vector<std::pair<unsigned int, std::string>> result;
-      std::istringstream                                in(text);
-      std::string                                       line;
-      unsigned int                                      number = 0;
-      while (std::getline(in, line))
-        {
-          ++number;
-          const auto hash = line.find('#');
-          if (hash != std::string::npos)
-            line.erase(hash);
-          const auto first = line.find_first_not_of(" \t");
-          if (first == std::string::npos)
-            continue;
-          line.erase(0, first);
-          if (line.rfind("include ", 0) != 0 && line.rfind("INCLUDE ", 0) != 0)
-            continue;
-          std::string file = line.substr(8);
-          file.erase(0, file.find_first_not_of(" \t"));
-          file.erase(file.find_last_not_of(" \t\r") + 1);
-          result.emplace_back(number, file);
-        }
+      for_each_line(text,
+                    [&](const unsigned int number, const std::string &line) {
+                      if (starts_with_word(line, "include") ||
+                          starts_with_word(line, "INCLUDE"))
+                        result.emplace_back(number, line.substr(8));
+                    });
       return result;
     }
 
@@ -109,77 +140,43 @@ namespace pbx
   bool
   sets_anything(const std::string &text)
   {
-    std::istringstream in(text);
-    std::string        line;
-    while (std::getline(in, line))
-      {
-        const auto hash = line.find('#');
-        if (hash != std::string::npos)
-          line.erase(hash);
-        std::istringstream words(line);
-        std::string        word;
-        while (words >> word)
-          if (word == "set" || word == "SET" || word == "include" ||
-              word == "INCLUDE")
-            return true;
-      }
-    return false;
+    bool any = false;
+    for_each_line(text, [&](const unsigned int, const std::string &line) {
+      for (const char *word : {"set", "SET", "include", "INCLUDE"})
+        any = any || starts_with_word(line, word);
+    });
+    return any;
   }
 
   namespace
   {
-    /** @p s with each run of white space one space, trimmed. */
-    std::string
-    collapsed(const std::string &s)
-    {
-      std::string result;
-      bool        space = false;
-      for (const char c : s)
-        if (std::isspace(static_cast<unsigned char>(c)))
-          space = true;
-        else
-          {
-            if (space && !result.empty())
-              result += ' ';
-            result += c;
-            space = false;
-          }
-      return result;
-    }
-
     /** Every "set" line of parameter text as (path "A/B/Entry", line). */
     std::vector<std::pair<std::string, unsigned int>>
     settings_of(const std::string &text)
     {
       std::vector<std::pair<std::string, unsigned int>> result;
       std::vector<std::string>                          sections;
-      std::istringstream                                in(text);
-      std::string                                       line;
-      unsigned int                                      number = 0;
-      while (std::getline(in, line))
-        {
-          ++number;
-          const auto hash = line.find('#');
-          if (hash != std::string::npos)
-            line.erase(hash);
-          line = collapsed(line);
-          if (line.rfind("subsection ", 0) == 0)
-            sections.push_back(line.substr(11));
-          else if (line == "end" && !sections.empty())
-            sections.pop_back();
-          else if (line.rfind("set ", 0) == 0)
-            {
-              const auto  equal = line.find('=');
-              std::string name  = collapsed(
-                line.substr(4,
-                            equal == std::string::npos ? std::string::npos :
-                                                          equal - 4));
-              std::string path;
-              for (const std::string &section : sections)
-                path += section + "/";
-              result.emplace_back(path + name, number);
-            }
-        }
+      for_each_line(text,
+                    [&](const unsigned int number, const std::string &line) {
+                      if (starts_with_word(line, "subsection"))
+                        sections.push_back(line.substr(11));
+                      else if (line == "end" && !sections.empty())
+                        sections.pop_back();
+                      else if (starts_with_word(line, "set"))
+                        {
+                          const auto  equal = line.find('=');
+                          std::string path;
+                          for (const std::string &section : sections)
+                            path += section + "/";
+                          result.emplace_back(
+                            path + collapse_white_space(
+                                     line.substr(4,
+                                                 equal == std::string::npos ?
+                                                   std::string::npos :
+                                                   equal - 4)),
+                            number);
+                        }
+                    });
       return result;
     }
   } // namespace
@@ -190,7 +187,7 @@ namespace pbx
             const std::string &text,
             const std::string &file)
   {
-    const std::string flat = collapsed(message);
+    const std::string flat = collapse_white_space(message);
     // The declared path the message names first (the longer one where two
     // start at the same place).
     std::string named;

@@ -9,7 +9,8 @@
 // process must refuse alike: one that went on would wait for the other in
 // the set-up and the test would hang.
 
-#include <cctype>
+#include <pbx/base/parameter_file.h>
+
 #include <exception>
 #include <fstream>
 #include <string>
@@ -32,21 +33,8 @@ namespace
       }
     catch (const std::exception &e)
       {
-        // one line, each run of white space (deal.II wraps long messages)
-        // one space
-        std::string flat;
-        bool        space = false;
-        for (const char c : std::string(e.what()))
-          if (std::isspace(static_cast<unsigned char>(c)))
-            space = true;
-          else
-            {
-              if (space && !flat.empty())
-                flat += ' ';
-              flat += c;
-              space = false;
-            }
-        return flat;
+        // one line (deal.II wraps long messages)
+        return pbx::collapse_white_space(e.what());
       }
     return "";
   }

@@ -43,26 +43,9 @@ main(int argc, char **argv)
       const double theta = degrees * pi / 180;
       const double tx = std::cos(theta), ty = std::sin(theta);
       const double nx = -ty, ny = tx; // left of the tangent: the plus side
-      std::vector<unsigned int>  face_dofs{0, 1, 2, 3, 4, 5, 6, 7};
-      std::vector<double>        face_tangent{h * tx, h * ty};
-      std::vector<double>        face_weight{0.5 * h};
-      std::vector<double>        face_vertices{0., 0., h * tx, h * ty};
-      std::vector<unsigned char> face_type{pbx::Cohesive::grain};
-      std::vector<int>           face_cells{0, 1};
-      MeshView                   view;
-      view.n_faces          = 1;
-      view.face_dofs        = face_dofs.data();
-      view.face_tangent     = face_tangent.data();
-      view.face_weight      = face_weight.data();
-      view.face_type        = face_type.data();
-      view.face_vertices    = face_vertices.data();
-      view.face_cells       = face_cells.data();
-      view.first_grain_cell = 0;
-      view.side_length      = 10 * h;
-      view.element_size     = h;
-      view.periodic         = false;
+      const Strip  strip(1, h, pbx::Cohesive::grain, theta, false);
 
-      ContactSurfaces contact(laws, view);
+      ContactSurfaces contact(laws, strip.view);
       Dynamics        run(contact, std::vector<double>(8, m), dt);
       contact.register_failed_pair(0, 0);
       contact.register_failed_pair(0, 1);

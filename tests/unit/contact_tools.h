@@ -10,6 +10,7 @@
 #include <deal.II/lac/la_parallel_vector.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace contact_tests
@@ -35,7 +36,9 @@ namespace contact_tests
   /**
    * n horizontal faces of length h along y = 0 of a periodic strip of
    * length n h; face k owns the dofs 8k .. 8k+7 in the FlatMesh order
-   * (a-, a+, b-, b+). The minus side is below.
+   * (a-, a+, b-, b+). The minus side is below. With @p angle (rad) the
+   * strip is turned by that angle about the origin (the minus side on the
+   * right of the tangent), and with @p periodic false it has ends.
    */
   struct Strip
   {
@@ -45,16 +48,22 @@ namespace contact_tests
     std::vector<int>           face_cells;
     MeshView                   view;
 
-    Strip(const unsigned int n, const double h, const unsigned char type)
+    Strip(const unsigned int  n,
+          const double        h,
+          const unsigned char type,
+          const double        angle    = 0,
+          const bool          periodic = true)
     {
+      const double c = std::cos(angle), s = std::sin(angle);
       for (unsigned int k = 0; k < n; ++k)
         {
           for (unsigned int i = 0; i < 8; ++i)
             face_dofs.push_back(8 * k + i);
-          face_tangent.insert(face_tangent.end(), {h, 0.});
+          face_tangent.insert(face_tangent.end(), {h * c, h * s});
           face_weight.push_back(0.5 * h);
-          face_vertices.insert(face_vertices.end(),
-                               {k * h, 0., (k + 1) * h, 0.});
+          face_vertices.insert(
+            face_vertices.end(),
+            {k * h * c, k * h * s, (k + 1) * h * c, (k + 1) * h * s});
           face_type.push_back(type);
           face_cells.insert(face_cells.end(), {int(k), -1});
         }
@@ -68,7 +77,7 @@ namespace contact_tests
       view.first_grain_cell = type == pbx::Cohesive::matrix ? n : 0;
       view.side_length      = n * h;
       view.element_size     = h;
-      view.periodic         = true;
+      view.periodic         = periodic;
     }
   };
 

@@ -5,6 +5,7 @@
 // cannot reach, grains too large for the square, a minimum diameter below the
 // element size.
 
+#include <pbx/base/parameter_file.h>
 #include <pbx/microstructure/gray_image.h>
 
 #include <cctype>
@@ -31,18 +32,7 @@ namespace
     catch (const std::exception &e)
       {
         // deal.II wraps long messages over several lines.
-        std::string text  = e.what();
-        bool        space = false;
-        for (const char c : text)
-          if (std::isspace(static_cast<unsigned char>(c)))
-            space = true;
-          else
-            {
-              if (space && !message.empty())
-                message += ' ';
-              message += c;
-              space = false;
-            }
+        message = pbx::collapse_white_space(e.what());
       }
     bool all = !message.empty();
     for (const auto &w : words)

@@ -43,10 +43,7 @@ namespace
       }
     catch (const std::exception &e)
       {
-        std::string flat;
-        for (const char c : std::string(e.what()))
-          flat += c == '\n' ? ' ' : c;
-        return flat;
+        return pbx::collapse_white_space(e.what());
       }
     return "";
   }

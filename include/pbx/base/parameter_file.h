@@ -18,6 +18,11 @@ namespace pbx
   std::string
   read_parameter_file(const std::string &name);
 
+  /** @p s with each run of white space one space, and none at the ends
+   * (an error message that deal.II wrapped over lines, on one line). */
+  std::string
+  collapse_white_space(const std::string &s);
+
   /** Whether parameter text sets or includes anything (an empty file, or
    * one with comments only, runs the defaults). */
   bool
