@@ -29,6 +29,9 @@
 #include <iomanip>
 #include <sstream>
 #include <unistd.h>
+#if defined(__SSE__)
+#  include <xmmintrin.h>
+#endif
 
 namespace pbx
 {
@@ -355,6 +358,15 @@ namespace pbx
     void
     Simulation::setup()
     {
+#if defined(__SSE__)
+      // Flush subnormal floats to zero (FTZ and DAZ in MXCSR) for the time
+      // loop: ahead of the wave front the binder history decays into
+      // subnormals, and each operation on one costs about a hundred cycles
+      // (measured: the first 0.5 us of the default scene took 6.3-9.0 ms per
+      // step, cell loop 82-96 ns per cell; flushed 5.1-5.4 ms and 58 ns, with
+      // the same CSVs to the last bit).
+      _mm_setcsr(_mm_getcsr() | 0x8040);
+#endif
       {
         dealii::Triangulation<2> serial;
         Mesh::make_crossed_square(serial,
