@@ -363,8 +363,8 @@ namespace pbx
       // loop: ahead of the wave front the binder history decays into
       // subnormals, and each operation on one costs about a hundred cycles
       // (measured: the first 0.5 us of the default scene took 6.3-9.0 ms per
-      // step, cell loop 82-96 ns per cell; flushed 5.1-5.4 ms and 58 ns, with
-      // the same CSVs to the last bit).
+      // step, cell loop 82-96 ns per cell; flushed 5.1-5.4 ms and 58 ns).
+      // Results change at round-off at most (no test output changed).
       _mm_setcsr(_mm_getcsr() | 0x8040);
 #endif
       {
