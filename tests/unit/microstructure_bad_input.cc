@@ -43,6 +43,22 @@ namespace
                        "no error" :
                        message.substr(message.find("Additional information:")));
   }
+  /** A @p size x @p size PNG of gray @p base with every @p every-th pixel
+   * @p other. */
+  void
+  write_gray(const std::string  &name,
+             const unsigned int  size,
+             const unsigned char base,
+             const unsigned int  every,
+             const unsigned char other)
+  {
+    pbx::Microstructure::GrayImage image;
+    image.width = image.height = size;
+    image.pixels.assign(size * size, base);
+    for (unsigned int i = 0; i < image.pixels.size(); i += every)
+      image.pixels[i] = other;
+    image.write_png(name);
+  }
 } // namespace
 
 int
@@ -63,12 +79,7 @@ main()
                {"neither a PNG nor a PGM", "Give a PNG"});
 
   {
-    pbx::Microstructure::GrayImage image;
-    image.width = image.height = 64;
-    image.pixels.assign(64 * 64, 0);
-    for (unsigned int i = 0; i < image.pixels.size(); i += 3)
-      image.pixels[i] = 255;
-    image.write_png("truncated.png");
+    write_gray("truncated.png", 64, 0, 3, 255);
     std::ifstream     in("truncated.png", std::ios::binary);
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                             std::istreambuf_iterator<char>());
@@ -90,22 +101,9 @@ main()
                {{"File", "truncated.pgm"}},
                {"Cannot decode the PGM", "Give a PNG"});
 
-  {
-    pbx::Microstructure::GrayImage flat;
-    flat.width = flat.height = 64;
-    flat.pixels.assign(64 * 64, 128);
-    flat.write_png("flat_gray.png");
-    pbx::Microstructure::GrayImage dot;
-    dot.width = dot.height = 1;
-    dot.pixels.assign(1, 40);
-    dot.write_png("one_pixel.png");
-    pbx::Microstructure::GrayImage two;
-    two.width = two.height = 64;
-    two.pixels.assign(64 * 64, 60);
-    for (unsigned int i = 0; i < two.pixels.size(); i += 2)
-      two.pixels[i] = 100;
-    two.write_png("two_grays.png");
-  }
+  write_gray("flat_gray.png", 64, 128, 1, 128);
+  write_gray("one_pixel.png", 1, 40, 1, 40);
+  write_gray("two_grays.png", 64, 60, 2, 100);
   expect_error("flat gray image",
                "image",
                {{"File", "flat_gray.png"}},

@@ -495,8 +495,10 @@ namespace pbx
 
       // Registered faces (node pairs), 2 entries per face where noted.
       std::unordered_map<unsigned int, unsigned int> face_index;
-      std::vector<unsigned int>                      pair_dofs;    // 8
-      std::vector<double>                            pair_tangent; // 2
+      // local dofs of each face; the constraints read pair_slots, these only
+      // order the faces (pair_order)
+      std::vector<unsigned int> pair_dofs;    // 8
+      std::vector<double>       pair_tangent; // 2
       /** Slots of the eight dofs of each face (pair_dofs in slots). */
       std::vector<unsigned int>  pair_slots; // 8
       std::vector<double>        pair_weight;
