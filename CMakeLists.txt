@@ -17,6 +17,7 @@ set(PBX_SOURCES
   source/base/parameter_file.cc
   source/cohesive/bilinear_law.cc
   source/cohesive/cohesive_forces.cc
+  source/cohesive/zone_criteria.cc
   source/material/bulk_forces.cc
   source/material/bulk_law.cc
   source/material/neo_hookean.cc
@@ -44,10 +45,20 @@ set(PBX_SOURCES
   source/contact/contact_laws.cc
   source/heat/temperature_field.cc
   source/mesh/flat_mesh.cc
+  source/solver/loading.cc
+  source/solver/phase.cc
+  source/solver/support_planes.cc
   source/solver/stable_time_step.cc
   source/solver/time_stepping.cc
   source/solver/simulation.cc
   source/solver/simulation_run.cc
+  source/postprocess/postprocessor.cc
+  source/postprocess/curve_analysis.cc
+  source/postprocess/history.cc
+  source/postprocess/fields.cc
+  source/postprocess/cracks.cc
+  source/postprocess/temperature_histogram.cc
+  source/postprocess/summary.cc
   )
 add_library(pbx-core SHARED ${PBX_SOURCES})
 target_include_directories(pbx-core PUBLIC ${CMAKE_SOURCE_DIR}/include)

@@ -12,6 +12,17 @@
 namespace pbx
 {
   std::string
+  message_of(const dealii::ExceptionBase &e)
+  {
+    std::ostringstream info;
+    e.print_info(info);
+    std::string text = info.str();
+    text.erase(0, text.find_first_not_of(" \n"));
+    text.erase(text.find_last_not_of(" \n") + 1);
+    return text;
+  }
+
+  std::string
   collapse_white_space(const std::string &s)
   {
     std::string result;

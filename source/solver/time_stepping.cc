@@ -1,8 +1,15 @@
+#include <pbx/contact/contact_surfaces.h>
+#include <pbx/heat/temperature_field.h>
 #include <pbx/solver/time_stepping.h>
 
+#include <deal.II/base/array_view.h>
+#include <deal.II/base/mpi.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace pbx
 {
@@ -35,5 +42,428 @@ namespace pbx
         }
     }
 
+    double
+    choose_time_step(const std::string    &requested,
+                     const double          safety_factor,
+                     const double          end_time,
+                     const double          maximum_steps,
+                     const StableTimeStep &stable_step)
+    {
+      double dt = 0;
+      if (requested == "auto")
+        {
+          // The largest step below the safety factor times the stable step
+          // that divides the end time into whole steps.
+          dt = safety_factor * stable_step.combined;
+          dt = end_time / std::ceil(end_time / dt * (1 - 1e-12));
+        }
+      else
+        {
+          dt = dealii::Utilities::string_to_double(requested);
+          std::ostringstream s;
+          s << "Time/Time step = " << dt
+            << " s exceeds the stable step of this mesh, "
+            << stable_step.combined << " s (bulk limit " << stable_step.bulk
+            << " s, cohesive limit " << stable_step.cohesive
+            << " s). Use a step below " << stable_step.combined
+            << " s or 'auto'.";
+          AssertThrow(dt <= stable_step.combined, dealii::ExcMessage(s.str()));
+        }
+      {
+        const double       n_estimated = std::ceil(end_time / dt * (1 - 1e-12));
+        std::ostringstream s;
+        s << "Time/Time step = " << dt << " s: Time/End time = " << end_time
+          << " s takes about " << n_estimated
+          << " steps, more than Time/Maximum steps = " << maximum_steps
+          << ". Use a larger step or 'auto', or raise Time/Maximum steps to "
+             "insist.";
+        AssertThrow(maximum_steps == 0 || n_estimated <= maximum_steps,
+                    dealii::ExcMessage(s.str()));
+      }
+      return dt;
+    }
+
+    TimeStepping::TimeStepping(const MPI_Comm comm)
+      : comm(comm)
+    {}
+
+    void
+    TimeStepping::initialize(const Model               &parts,
+                             const StableTimeStep      &reference,
+                             const std::vector<double> &cell_omega2,
+                             const double               step,
+                             const double               safety)
+    {
+      model                      = parts;
+      const Mesh::FlatMesh &mesh = *model.mesh;
+      current_u.reinit(mesh.partitioner);
+      current_v.reinit(mesh.partitioner);
+      current_f.reinit(mesh.partitioner);
+      if (model.contact)
+        {
+          contact_scratch.reinit(mesh.partitioner);
+          for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+            top_slot[mesh.top_dofs[k]] = k;
+        }
+      supports.initialize(mesh, model.side_length, model.element_size);
+      top_reaction.assign(mesh.top_dofs.size(), 0);
+      top_increment.assign(mesh.top_dofs.size(), 0);
+      dt = step;
+      step_control.initialize(mesh, reference, cell_omega2, dt, safety);
+      stats.smallest_step = dt;
+
+      // Initial forces (zero at rest, but computed for consistency).
+      current_u.update_ghost_values();
+      compute_forces<true>(dt);
+    }
+
+    void
+    TimeStepping::advance_to(const double time)
+    {
+      while (current_time < time - 1e-9 * dt)
+        make_one_step(current_time + 2 * dt >= time, time);
+    }
+
+    void
+    TimeStepping::update_ghost_values()
+    {
+      current_u.update_ghost_values();
+      current_v.update_ghost_values();
+    }
+
+    double
+    TimeStepping::top_force() const
+    {
+      double force_y = 0;
+      for (const double r : top_reaction)
+        force_y += r;
+      supports.add_mean_force(force_y);
+      return force_y;
+    }
+
+    // ---------------------------------------------------------------------
+    // Forces: bulk cells, then cohesive faces
+    // ---------------------------------------------------------------------
+
+    template <bool with_energy>
+    void
+    TimeStepping::compute_forces(const double step)
+    {
+      const auto            start = std::chrono::steady_clock::now();
+      const Mesh::FlatMesh &mesh  = *model.mesh;
+      const double         *u     = current_u.begin();
+      double               *f     = current_f.begin();
+      current_f                   = 0;
+
+      // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle,
+      // and with it the largest bulk eigenvalue of the deformed cells, for
+      // the step control (theory.md).
+      const auto deformation = model.bulk_forces->update_deformation(
+        mesh,
+        u,
+        [this](const unsigned int c, const double *Fc) {
+          return step_control.omega2(c, Fc);
+        });
+      const unsigned int inverted_cell       = deformation.inverted_cell;
+      const double       omega2              = deformation.omega2;
+      worst_cell                             = deformation.worst_cell;
+      constexpr unsigned int numbers_invalid = Material::BulkForces::invalid;
+
+      // An inverted cell (det F <= 0, or not finite) ends the run on every
+      // process, with where and when. One reduction per step, which also
+      // tells every process whether any has contact to correct from the next
+      // step on and gives the largest eigenvalue.
+      const std::array<double, 2> local = {
+        {double(int(inverted_cell != numbers_invalid) |
+                (model.contact && model.contact->active() ? 2 : 0)),
+         omega2}};
+      std::array<double, 2> global;
+      dealii::Utilities::MPI::max(dealii::ArrayView<const double>(local.data(),
+                                                                  2),
+                                  comm,
+                                  dealii::ArrayView<double>(global.data(), 2));
+      const int flags = static_cast<int>(global[0]);
+      contact_active  = flags & 2;
+      bulk_omega2     = global[1];
+      if (omega2 < bulk_omega2)
+        worst_cell = numbers_invalid; // another process has it
+      if (flags & 1)
+        report_inverted_cell(inverted_cell);
+
+      // Stress by each phase's law, on its contiguous batch of cells; then
+      // f_a -= A P grad N_a.
+      EnergyLedger &ledger = *model.ledger;
+      ledger.viscous +=
+        model.bulk_forces->update_stresses(mesh, step, model.heat);
+      model.bulk_forces->add_internal_forces(mesh, f);
+
+      const auto cells_done = std::chrono::steady_clock::now();
+      stats.cell_seconds +=
+        std::chrono::duration<double>(cells_done - start).count();
+
+      // Cohesive faces (Cohesive::CohesiveForces); the pairs that failed
+      // are handed over to contact.
+      const auto faces =
+        model.cohesive_forces->add_forces<with_energy>(mesh,
+                                                       *model.cohesive,
+                                                       u,
+                                                       f);
+      if (model.contact)
+        for (const auto &[k, pair] : model.cohesive_forces->new_failures())
+          model.contact->register_failed_pair(k, pair);
+      ledger.contact_loss += faces.released;
+      if (with_energy)
+        ledger.cohesive_recoverable = faces.recoverable;
+      stats.face_seconds += std::chrono::duration<double>(
+                              std::chrono::steady_clock::now() - cells_done)
+                              .count();
+      current_f.compress(dealii::VectorOperation::add);
+    }
+
+    template void
+    TimeStepping::compute_forces<true>(const double);
+    template void
+    TimeStepping::compute_forces<false>(const double);
+
+    // ---------------------------------------------------------------------
+    // The central-difference step
+    // ---------------------------------------------------------------------
+
+    void
+    TimeStepping::make_one_step(const bool with_energy, const double stop_time)
+    {
+      const auto            step_start   = std::chrono::steady_clock::now();
+      const Mesh::FlatMesh &mesh         = *model.mesh;
+      const Loading        &loading      = *model.loading;
+      EnergyLedger         &ledger       = *model.ledger;
+      const std::size_t     n_owned      = mesh.inverse_mass.size();
+      const double         *inverse_mass = mesh.inverse_mass.data();
+      double               *u            = current_u.begin();
+      double               *v            = current_v.begin();
+      const double         *f            = current_f.begin();
+      // The step: dt, or what is left before the stop time.
+      const double remaining = stop_time - current_time;
+      const double dt =
+        remaining < this->dt * (1 + 1e-9) ? remaining : this->dt;
+      const double t_new = current_time + dt;
+
+      // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
+      const double half_dt = 0.5 * dt;
+      for (std::size_t i = 0; i < n_owned; ++i)
+        {
+          v[i] += half_dt * f[i] * inverse_mass[i];
+          u[i] += dt * v[i];
+        }
+      // Prescribed motion: bottom fixed, top at the exact ramp displacement.
+      for (const unsigned int i : mesh.fixed_dofs)
+        u[i] = v[i] = 0;
+      const double         u_top_old = loading.displacement(current_time);
+      const double         u_top     = loading.displacement(t_new);
+      std::vector<double> &du_top    = top_increment;
+      for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+        {
+          const unsigned int i = mesh.top_dofs[k];
+          du_top[k]            = u_top - u[i] + dt * v[i];
+          u[i]                 = u_top;
+          v[i]                 = du_top[k] / dt; // the motion of this step
+        }
+      double support_impulse =
+        supports.hold(u, v, f, dt, u_top_old, u_top, ledger.contact_loss);
+      current_u.update_ghost_values();
+
+      // Contact: correct the predicted motion by impulses so that failed
+      // faces and free surfaces do not interpenetrate (doc/contact.md).
+      if (model.contact)
+        {
+          const auto contact_start = std::chrono::steady_clock::now();
+          if (contact_active)
+            correct_contact(dt, u_top_old, u_top, support_impulse);
+          stats.contact_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                          contact_start)
+              .count();
+        }
+
+      if (with_energy)
+        compute_forces<true>(dt);
+      else
+        compute_forces<false>(dt);
+
+      // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+      for (std::size_t i = 0; i < n_owned; ++i)
+        v[i] += half_dt * f[i] * inverse_mass[i];
+      for (const unsigned int i : mesh.fixed_dofs)
+        v[i] = 0;
+
+      // Reaction r = m a_prescribed - f on the top; external work by the
+      // trapezoidal rule over the displacement increment.
+      const double a_top = loading.acceleration(t_new);
+      const double v_top = loading.velocity(t_new);
+      double       work  = 0;
+      for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+        {
+          const unsigned int i = mesh.top_dofs[k];
+          // m a = f + r
+          const double reaction = mesh.mass.local_element(i) * a_top - f[i];
+          work += 0.5 * du_top[k] * (top_reaction[k] + reaction);
+          top_reaction[k] = reaction;
+          v[i]            = v_top;
+        }
+      // The impulses of the impactor (at its nodes through contact, on
+      // other nodes at its face) do the work J v_top; for the nominal stress
+      // they are averaged over the last steps, since a single step's
+      // impulse over dt is not a force.
+      const double v_plane = (u_top - u_top_old) / dt;
+      ledger.external_work += work + support_impulse * v_plane;
+      supports.record(n_steps, support_impulse, dt);
+
+      // Thermal step with the heat of the steps since the last one
+      // (operator splitting); the cell temperatures feed the WLF shift of the
+      // following mechanical steps.
+      if (model.heat && model.heat->advance(dt))
+        model.heat->cell_temperatures(model.bulk_forces->temperatures());
+      current_time = t_new;
+      ++n_steps;
+      adapt_time_step();
+      stats.step_seconds += std::chrono::duration<double>(
+                              std::chrono::steady_clock::now() - step_start)
+                              .count();
+    }
+
+    void
+    TimeStepping::correct_contact(const double dt,
+                                  const double u_top_old,
+                                  const double u_top_new,
+                                  double      &impulse)
+    {
+      Contact::ContactSurfaces &contact = *model.contact;
+      EnergyLedger             &ledger  = *model.ledger;
+      Contact::StepState        state;
+      state.time_step    = dt;
+      state.displacement = &current_u;
+      state.velocity     = &current_v;
+      state.force        = &current_f;
+      state.inverse_mass = &model.mesh->free_inverse_mass;
+      contact.correct(state, contact_scratch);
+      stats.contact_sweeps += contact.last_sweeps();
+      const auto &step = contact.step_ledger();
+      // what the contact pushed on the top nodes the impactor pushes back
+      for (const auto &[i, j] : step.boundary_impulses)
+        if (top_slot.find(i) != top_slot.end())
+          impulse -= j;
+      for (unsigned int t = 0; t < 3; ++t)
+        ledger.friction[t] += step.friction.work[t];
+      ledger.contact_loss += step.normal_loss;
+      stats.max_penetration =
+        std::max(stats.max_penetration, contact.last_max_penetration());
+      if (model.heat)
+        for (const auto &h : contact.heat())
+          model.heat->add_node_heat(h.dof, h.heat);
+      // the corrections must not push nodes through the supports
+      impulse += supports.hold(current_u.begin(),
+                               current_v.begin(),
+                               current_f.begin(),
+                               dt,
+                               u_top_old,
+                               u_top_new,
+                               ledger.contact_loss,
+                               &contact.touched_dofs(),
+                               contact.largest_correction());
+      current_u.update_ghost_values();
+    }
+
+    void
+    TimeStepping::adapt_time_step()
+    {
+      const double target = step_control.step_for(bulk_omega2);
+      // Steps on the levels dt0 0.95^k, so that a law that caches per-step
+      // coefficients recomputes them seldom: the largest level below the
+      // target, and back up only with 5 % room to spare. Changes of the
+      // bound below 0.1 % are ignored: the bound itself (element
+      // eigenvalue and Gershgorin estimates) is an upper bound with more
+      // slack than that, and a step that follows round-off would be shorter
+      // than dt0 from the first compression on.
+      const double initial = step_control.initial_step();
+      double       level   = initial;
+      while (level > target * (1 + 1e-3) && level > 1e-6 * initial)
+        level *= 0.95;
+      if (level < dt * (1 - 1e-9) || level > dt * (1 + 1e-9))
+        {
+          if (level > dt && level * 1.05 > target)
+            return; // not enough room to grow yet
+          dt                  = level;
+          stats.smallest_step = std::min(stats.smallest_step, dt);
+          ++stats.step_changes;
+        }
+      if (dt < minimum_step_fraction * initial)
+        {
+          const Mesh::FlatMesh &mesh = *model.mesh;
+          // (time, phase, x, y, ratio) of the worst cell
+          std::vector<double> mine(5, std::numeric_limits<double>::quiet_NaN());
+          if (worst_cell != ~0u)
+            {
+              const double worst_ratio =
+                step_control.ratio(worst_cell,
+                                   model.bulk_forces->deformation_gradient(
+                                     worst_cell));
+              const double *X = &mesh.cell_vertices[6 * worst_cell];
+              mine            = {current_time,
+                                 double(worst_cell >= mesh.phase_begin[1]),
+                                 (X[0] + X[2] + X[4]) / 3,
+                                 (X[1] + X[3] + X[5]) / 3,
+                                 worst_ratio};
+            }
+          for (const auto &row : dealii::Utilities::MPI::all_gather(comm, mine))
+            if (!std::isnan(row[2]))
+              {
+                std::ostringstream message;
+                message << "At t = " << row[0] << " s the "
+                        << (row[1] > 0 ? "grain" : "binder") << " cell at ("
+                        << row[2] * 1e3 << ", " << row[3] * 1e3
+                        << ") mm (reference position) is squeezed to about 1/"
+                        << std::sqrt(row[4])
+                        << " of its height, so that the stable step has "
+                           "fallen below "
+                        << minimum_step_fraction
+                        << " of the initial one: the mesh cannot follow the "
+                           "deformation there. A finer mesh may help.";
+                throw StepFailure(message.str());
+              }
+        }
+    }
+
+    void
+    TimeStepping::report_inverted_cell(const unsigned int cell) const
+    {
+      // (time, phase, x, y, det F) of this process's first inverted cell, or
+      // a row of NaN
+      std::vector<double> mine(5, std::numeric_limits<double>::quiet_NaN());
+      if (cell != ~0u)
+        {
+          const Mesh::FlatMesh &mesh = *model.mesh;
+          const double         *X    = &mesh.cell_vertices[6 * cell];
+          const double *Fc = model.bulk_forces->deformation_gradient(cell);
+          mine             = {current_time,
+                              double(cell >= mesh.phase_begin[1]),
+                              (X[0] + X[2] + X[4]) / 3,
+                              (X[1] + X[3] + X[5]) / 3,
+                              Fc[0] * Fc[3] - Fc[1] * Fc[2]};
+        }
+      const auto all = dealii::Utilities::MPI::all_gather(comm, mine);
+      for (const auto &row : all)
+        if (!std::isnan(row[2]))
+          {
+            std::ostringstream message;
+            message << "At t = " << row[0] << " s the "
+                    << (row[1] > 0 ? "grain" : "binder") << " cell centred at ("
+                    << row[2] * 1e3 << ", " << row[3] * 1e3
+                    << ") mm is inverted (det F = " << row[4]
+                    << "): the mesh cannot follow the deformation there. A "
+                       "longer Loading/Ramp time, a lower Impact velocity or "
+                       "a finer mesh may help.";
+            throw StepFailure(message.str());
+          }
+      throw StepFailure("A cell is inverted (det F is not finite).");
+    }
   } // namespace Solver
 } // namespace pbx

@@ -4,6 +4,11 @@
 #include <cstddef>
 #include <string>
 
+namespace dealii
+{
+  class ExceptionBase;
+}
+
 namespace pbx
 {
   /**
@@ -22,6 +27,11 @@ namespace pbx
    * (an error message that deal.II wrapped over lines, on one line). */
   std::string
   collapse_white_space(const std::string &s);
+
+  /** The message of a deal.II exception without the frame around it (for
+   * an error that names where it comes from before passing it on). */
+  std::string
+  message_of(const dealii::ExceptionBase &e);
 
   /** Whether parameter text sets or includes anything (an empty file, or
    * one with comments only, runs the defaults). */

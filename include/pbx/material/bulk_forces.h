@@ -119,6 +119,18 @@ namespace pbx
         return &P[4 * c];
       }
 
+      /** The in-plane Cauchy stress sigma = P F^T / J of cell @p c (Pa):
+       * sigma_xx, sigma_yy, sigma_xy. */
+      std::array<double, 3>
+      cauchy_stress(const unsigned int c) const
+      {
+        const double *Fc = &F[4 * c], *Pc = &P[4 * c];
+        const double  J = Fc[0] * Fc[3] - Fc[1] * Fc[2];
+        return {{(Pc[0] * Fc[0] + Pc[1] * Fc[1]) / J,
+                 (Pc[2] * Fc[2] + Pc[3] * Fc[3]) / J,
+                 (Pc[0] * Fc[2] + Pc[1] * Fc[3]) / J}};
+      }
+
       /** Viscous dissipation per unit volume of every cell so far (J/m^3). */
       const std::vector<double> &
       cumulative_dissipation() const

@@ -12,7 +12,10 @@
 #include <pbx/mesh/crossed_mesh.h>
 #include <pbx/mesh/flat_mesh.h>
 #include <pbx/microstructure/microstructure.h>
+#include <pbx/postprocess/postprocessor.h>
 #include <pbx/solver/energy_ledger.h>
+#include <pbx/solver/loading.h>
+#include <pbx/solver/phase.h>
 #include <pbx/solver/stable_time_step.h>
 #include <pbx/solver/time_stepping.h>
 
@@ -21,7 +24,6 @@
 #include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/lac/la_parallel_vector.h>
 
 #include <array>
 #include <memory>
@@ -34,83 +36,16 @@ namespace pbx
 {
   namespace Solver
   {
-    using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
-
-    /** A phase: its density, specific heat and bulk law (subsections
-     * "Grain" and "Binder"). */
-    struct Phase
-    {
-      std::string                        name;
-      double                             density       = 0;
-      double                             specific_heat = 0;
-      std::unique_ptr<Material::BulkLaw> law;
-
-      static void
-      declare_parameters(dealii::ParameterHandler &prm,
-                         const std::string        &name);
-
-      void
-      parse_parameters(dealii::ParameterHandler &prm, const std::string &name);
-    };
-
-    /** Loading (subsection "Loading", doc/theory.md). */
-    struct Loading
-    {
-      bool   confined            = true;
-      bool   sliding_bottom      = false;
-      double impact_velocity     = 50;   //!< V0 (m/s)
-      double ramp_time           = 1e-6; //!< t_ramp (s)
-      double initial_temperature = 300;  //!< K
-
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
-
-      void
-      parse_parameters(dealii::ParameterHandler &prm);
-
-      /** Top velocity (m/s, y, negative = down) at time t. */
-      double
-      velocity(const double t) const
-      {
-        return -impact_velocity * (t < ramp_time ? t / ramp_time : 1.);
-      }
-
-      /** Top displacement (m, y) at time t. */
-      double
-      displacement(const double t) const
-      {
-        return t < ramp_time ? -impact_velocity * t * t / (2 * ramp_time) :
-                               -impact_velocity * (t - 0.5 * ramp_time);
-      }
-
-      /** Top acceleration (m/s^2, y) at time t. */
-      double
-      acceleration(const double t) const
-      {
-        return t < ramp_time ? -impact_velocity / ramp_time : 0.;
-      }
-    };
-
     /** One row of the stress-strain history. */
-    struct HistoryPoint
-    {
-      double time, strain, stress;
-    };
+    using HistoryPoint = Postprocess::HistoryPoint;
 
     /**
-     * The time loop cannot go on (an inverted cell, a solution that is no
-     * longer finite); thrown on every process at once. Simulation::run()
-     * writes the results so far before it passes the message on.
-     */
-    class StepFailure : public std::runtime_error
-    {
-    public:
-      using std::runtime_error::runtime_error;
-    };
-
-    /**
-     * An impact simulation: set-up from a parameter file, then the explicit
-     * time loop on the flat arrays of FlatMesh.
+     * An impact simulation, a facade over its parts: the parameters, the
+     * set-up of the mesh and its flat arrays (Mesh::FlatMesh), the models of
+     * the time loop (Material::BulkForces, Cohesive::CohesiveForces,
+     * Contact::ContactSurfaces, Heat::TemperatureField), the step
+     * (TimeStepping) and the output (the postprocessors of
+     * Postprocess::PostprocessorFactory). run() is the main loop.
      */
     class Simulation
     {
@@ -154,17 +89,8 @@ namespace pbx
       void
       advance_to(const double end_time);
 
-      const Mesh::FlatMesh &
-      flat_mesh() const
-      {
-        return mesh;
-      }
-
-      const dealii::Triangulation<2> &
-      triangulation() const
-      {
-        return tria;
-      }
+      /** @name The state, read by tests and postprocessors */
+      /** @{ */
 
       /** Energies summed over all processes (collective). */
       Energies
@@ -194,16 +120,28 @@ namespace pbx
       max_temperature() const;
 
       double
+      time() const
+      {
+        return stepping.time();
+      }
+
+      unsigned int
+      step_number() const
+      {
+        return stepping.step_number();
+      }
+
+      double
       time_step() const
       {
-        return dt;
+        return stepping.time_step();
       }
 
       /** Smallest step taken so far (s; the adaptive step control). */
       double
       smallest_time_step() const
       {
-        return smallest_dt;
+        return stepping.statistics().smallest_step;
       }
 
       const StableTimeStep &
@@ -212,23 +150,18 @@ namespace pbx
         return stable_step;
       }
 
-      double
-      time() const
-      {
-        return current_time;
-      }
-
-      unsigned int
-      step_number() const
-      {
-        return n_steps;
-      }
-
       /** Displacement (owned and ghost entries, local numbering). */
       const Vector &
       get_displacement() const
       {
-        return displacement;
+        return stepping.displacement();
+      }
+
+      /** Velocity (owned entries; ghosts as of the last field output). */
+      const Vector &
+      get_velocity() const
+      {
+        return stepping.velocity();
       }
 
       /** lambda_max of the two node pairs of every face of FlatMesh. */
@@ -238,70 +171,109 @@ namespace pbx
         return cohesive_forces.states();
       }
 
+      /** The rows of the history so far (every process). */
+      const std::vector<HistoryPoint> &
+      get_history() const
+      {
+        return history_points;
+      }
+      /** @} */
+
+      /** @name The parts */
+      /** @{ */
+      MPI_Comm
+      get_mpi_communicator() const
+      {
+        return comm;
+      }
+
+      const std::string &
+      get_output_directory() const
+      {
+        return output_directory;
+      }
+
+      /** Output/Test mode: rounded figures, no timings. */
+      bool
+      in_test_mode() const
+      {
+        return test_mode;
+      }
+
+      const Loading &
+      get_loading() const
+      {
+        return loading;
+      }
+
+      const Mesh::FlatMesh &
+      flat_mesh() const
+      {
+        return mesh;
+      }
+
+      const dealii::Triangulation<2> &
+      triangulation() const
+      {
+        return tria;
+      }
+
+      const dealii::DoFHandler<2> &
+      get_dof_handler() const
+      {
+        return dof_handler;
+      }
+
+      const Material::BulkForces &
+      get_bulk_forces() const
+      {
+        return bulk_forces;
+      }
+
+      const Cohesive::CohesiveForces &
+      get_cohesive_forces() const
+      {
+        return cohesive_forces;
+      }
+
       const Cohesive::CohesiveLaws &
       cohesive_laws() const
       {
         return *cohesive;
       }
 
+      /** The temperature field; null with Heat/Mode = off. */
+      const Heat::TemperatureField *
+      get_heat() const
+      {
+        return heat.get();
+      }
+
+      /** The contact surfaces; null with contact disabled. */
+      const Contact::ContactSurfaces *
+      get_contact() const
+      {
+        return contact.get();
+      }
+
+      const TimeStepping &
+      get_time_stepping() const
+      {
+        return stepping;
+      }
+      /** @} */
+
     private:
-      /**
-       * One central-difference step of length dt, or shorter so as not to
-       * pass @p stop_time.
-       */
-      void
-      make_one_step(const bool with_energy, const double stop_time);
-
-      /** Internal forces at the current displacement (into force), the bulk
-       * laws advanced over @p step. */
-      template <bool with_energy>
-      void
-      compute_forces(const double step);
-
-      /**
-       * Stop free nodes at the impactor face and the anvil (rigid,
-       * frictionless planes) after the predictor of a step of length @p dt
-       * in which the top moves from @p u_top_old to @p u_top_new (m).
-       * Returns the impactor's impulse on the specimen (N s/m). With
-       * @p only, again after a correction that moved those local dofs (the
-       * ones contact has moved) by at most @p reach (m).
-       */
-      double
-      hold_at_supports(const double                     dt,
-                       const double                     u_top_old,
-                       const double                     u_top_new,
-                       const std::vector<unsigned int> *only  = nullptr,
-                       const double                     reach = 0);
-
-      /** Shorten (or restore) dt for the current deformation; throws
-       * StepFailure when it has fallen below minimum_step_fraction of the
-       * initial step. Collective. */
-      void
-      adapt_time_step();
-
       void
       print_setup_report() const;
 
+      /** A history row to every postprocessor (collective). */
       void
-      write_history_row(std::ostream &stress_strain, std::ostream &energy);
+      output_history_row();
 
+      /** A field output to every postprocessor (collective). */
       void
-      write_fields(const unsigned int cycle);
-
-      void
-      write_cracks(const unsigned int cycle);
-
-      void
-      write_summary(const double       wall_time,
-                    const bool         interrupted,
-                    const std::string &stop_reason = "") const;
-
-      /** Throw StepFailure naming the first inverted cell (collective). */
-      [[noreturn]] void
-      report_inverted_cell(const unsigned int cell) const;
-
-      std::vector<std::pair<double, std::string>> solution_records,
-        crack_records;
+      output_fields(const unsigned int cycle);
 
       MPI_Comm                   comm;
       dealii::ConditionalOStream pcout;
@@ -314,6 +286,7 @@ namespace pbx
       std::unique_ptr<Microstructure::Microstructure> microstructure;
       std::string                                     output_directory;
       std::string                                     prm_text;
+      std::string                                     input_text;
       double                                          end_time;
       std::string                                     requested_time_step;
       double                                          safety_factor;
@@ -321,74 +294,32 @@ namespace pbx
       double                                          history_interval;
       double                                          field_interval;
       bool                                            test_mode;
+      std::string                                     postprocessor_names;
 
       // deal.II objects (set-up and output only)
       dealii::parallel::fullydistributed::Triangulation<2> tria;
       dealii::FESystem<2>                                  fe;
       dealii::DoFHandler<2>                                dof_handler;
 
-      // Flat data of the time loop
+      // The models of the time loop, on the flat arrays
       Mesh::FlatMesh                            mesh;
+      Material::BulkForces                      bulk_forces;
+      Cohesive::CohesiveForces                  cohesive_forces;
       Heat::Parameters                          heat_parameters;
       std::unique_ptr<Heat::TemperatureField>   heat; // null with Mode = off
       std::unique_ptr<Contact::ContactLaws>     contact_laws;
       std::unique_ptr<Contact::ContactSurfaces> contact; // null if disabled
-      double                                    max_penetration_local = 0;
-      /** Whether any process has contact to correct (set each step). */
-      bool            contact_active = false;
-      StableTimeStep  stable_step;
-      StepSizeControl step_control;
-      /** (local y dof, reference y) of the free y components of owned
-       * nodes, which the support planes hold (hold_at_supports()). */
-      std::vector<std::pair<unsigned int, double>> support_nodes;
-      /** The same by local dof (NaN where none). */
-      std::vector<double> support_y;
-      /** Entries of support_nodes within one element of a support plane
-       * after the last first pass of hold_at_supports(). */
-      std::vector<unsigned int> near_support;
-      /** Impulses of the impactor on the specimen besides m a - f of its
-       * nodes (contact at its nodes, its face on other nodes) and the step,
-       * (N s/m, s), of the last support_window steps: their mean force is
-       * part of the nominal stress. */
-      static constexpr unsigned int                         support_window = 64;
-      std::array<std::pair<double, double>, support_window> support_impulses;
-      /** Largest bulk eigenvalue of the deformed cells at the last force
-       * evaluation (1/s^2), over all processes. */
-      double bulk_omega2 = 0;
-      /** Flat index of the cell that has it, if this process's. */
-      unsigned int worst_cell = ~0u;
-      /** A run stops when the deformation needs a step below this fraction
-       * of the initial one. */
-      static constexpr double minimum_step_fraction = 0.1;
-      double                  smallest_dt           = 0;
-      unsigned int            n_step_changes        = 0;
-      double                  dt                    = 0;
-      double                  current_time          = 0;
-      unsigned int            n_steps               = 0;
+      /** What the steps book on this process. */
+      EnergyLedger   energy_local;
+      StableTimeStep stable_step;
+      TimeStepping   stepping;
 
-      Vector displacement, velocity, force;
-      /** With contact: the corrector's scratch vector. */
-      Vector contact_scratch;
-      /** Top dof -> index into top_dofs, and the contact impulses of the
-       * step on each top dof as a force (N/m). */
-      std::unordered_map<unsigned int, unsigned int> top_slot;
-      Material::BulkForces                           bulk_forces;
-      Cohesive::CohesiveForces                       cohesive_forces;
-      std::vector<double>       top_reaction;   // per top dof, at the last step
-      std::vector<double>       top_increment;  // per top dof, scratch
-      std::vector<HistoryPoint> history_points; // rank 0
-      std::string               input_text;
-
-      // Ledger (local sums, summed over processes on demand)
-      EnergyLedger energy_local;
-      double       friction_onset_strain = -1; // none yet
-
-      // Wall time spent in the steps, and in their cell and face loops (s).
-      double step_seconds = 0, cell_seconds = 0, face_seconds = 0,
-             contact_seconds = 0;
-      int stopped_by         = 0; // see stop_signal()
-      // Jacobi sweeps of the contact corrector, summed over the steps.
-      unsigned long contact_sweeps = 0;
+      // Output
+      std::vector<std::unique_ptr<Postprocess::Postprocessor>> postprocessors;
+      std::vector<HistoryPoint> history_points; // every process
+      /** Time of the last field output (s; none yet: -1). */
+      double last_field_time = -1;
+      int    stopped_by      = 0; // see stop_signal()
     };
   } // namespace Solver
 } // namespace pbx

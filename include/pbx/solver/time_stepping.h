@@ -1,13 +1,36 @@
 #ifndef pbx_solver_time_stepping_h
 #define pbx_solver_time_stepping_h
 
+#include <pbx/cohesive/bilinear_law.h>
+#include <pbx/cohesive/cohesive_forces.h>
+#include <pbx/material/bulk_forces.h>
 #include <pbx/mesh/flat_mesh.h>
+#include <pbx/solver/energy_ledger.h>
+#include <pbx/solver/loading.h>
 #include <pbx/solver/stable_time_step.h>
+#include <pbx/solver/support_planes.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
 #include <vector>
+
+namespace pbx
+{
+  namespace Contact
+  {
+    class ContactSurfaces;
+  }
+  namespace Heat
+  {
+    class TemperatureField;
+  }
+} // namespace pbx
 
 namespace pbx
 {
@@ -99,6 +122,226 @@ namespace pbx
       double                omega2_cohesive = 0;
       double                initial         = 0;
       double                safety          = 0;
+    };
+
+    using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+
+    /**
+     * The time loop cannot go on (an inverted cell, a solution that is no
+     * longer finite); thrown on every process at once. Simulation::run()
+     * writes the results so far before it passes the message on.
+     */
+    class StepFailure : public std::runtime_error
+    {
+    public:
+      using std::runtime_error::runtime_error;
+    };
+
+    /**
+     * The initial step (s): with @p requested = "auto" the largest step
+     * below @p safety_factor times the stable step that divides
+     * @p end_time (s) into whole steps; else the number of seconds it holds,
+     * refused above the stable step. A run that needs more than
+     * @p maximum_steps steps (0: no limit) is refused.
+     */
+    double
+    choose_time_step(const std::string    &requested,
+                     const double          safety_factor,
+                     const double          end_time,
+                     const double          maximum_steps,
+                     const StableTimeStep &stable_step);
+
+    /**
+     * What the step acts on: the parts of the model, set up and owned by
+     * Simulation. contact and heat are null when the scene does without
+     * them.
+     */
+    struct Model
+    {
+      const Mesh::FlatMesh         *mesh            = nullptr;
+      const Loading                *loading         = nullptr;
+      double                        side_length     = 0; //!< L (m)
+      double                        element_size    = 0; //!< h (m)
+      Material::BulkForces         *bulk_forces     = nullptr;
+      Cohesive::CohesiveForces     *cohesive_forces = nullptr;
+      const Cohesive::CohesiveLaws *cohesive        = nullptr;
+      Contact::ContactSurfaces     *contact         = nullptr;
+      Heat::TemperatureField       *heat            = nullptr;
+      /** What the steps book (this process's share). */
+      EnergyLedger *ledger = nullptr;
+    };
+
+    /**
+     * The explicit central-difference step on the flat arrays
+     * (doc/theory.md, time integration and loading):
+     *
+     *   v^{n+1/2} = v^n + dt/2 a^n                 (free dofs)
+     *   u^{n+1}   = u^n + dt v^{n+1/2}             (prescribed: exact u(t))
+     *   contact and support planes correct u^{n+1}, v^{n+1/2}
+     *   f^{n+1}   = f_bulk(u^{n+1}) + f_coh(u^{n+1})
+     *   v^{n+1}   = v^{n+1/2} + dt/2 f^{n+1}/m     (lumped mass rho A / 3)
+     *
+     * then the thermal step (operator splitting) and the step length for the
+     * deformation (StepSizeControl). The reaction r = m a_prescribed - f on
+     * the loaded dofs gives the nominal stress and, integrated with the
+     * trapezoidal rule over the displacement increments, the external work
+     * (the loading is displacement-controlled).
+     */
+    class TimeStepping
+    {
+    public:
+      /** Wall time and work of the steps so far. */
+      struct Statistics
+      {
+        double        step_seconds    = 0; //!< all of the steps (s)
+        double        cell_seconds    = 0; //!< their cell loops (s)
+        double        face_seconds    = 0; //!< their face loops (s)
+        double        contact_seconds = 0; //!< their contact (s)
+        unsigned long contact_sweeps  = 0; //!< Jacobi sweeps of contact
+        /** Largest penetration left by contact on this process (m). */
+        double       max_penetration = 0;
+        double       smallest_step   = 0; //!< s
+        unsigned int step_changes    = 0;
+      };
+
+      explicit TimeStepping(const MPI_Comm comm);
+
+      /**
+       * Vectors, support planes and step control for @p model, with the
+       * step @p dt (s) that is the fraction @p safety of the @p reference
+       * stable step, @p cell_omega2 the reference element eigenvalue of
+       * every cell (1/s^2); then the forces at rest.
+       */
+      void
+      initialize(const Model               &model,
+                 const StableTimeStep      &reference,
+                 const std::vector<double> &cell_omega2,
+                 const double               dt,
+                 const double               safety);
+
+      /**
+       * One step of length dt, or shorter so as not to pass @p stop_time;
+       * with @p with_energy the recoverable cohesive energy is updated.
+       * Throws StepFailure (on every process) when the mesh cannot follow
+       * the deformation.
+       */
+      void
+      make_one_step(const bool with_energy, const double stop_time);
+
+      /** Steps up to @p end_time, energies at the last two. */
+      void
+      advance_to(const double end_time);
+
+      const Vector &
+      displacement() const
+      {
+        return current_u;
+      }
+
+      /** The displacement and velocity with their ghost entries up to date
+       * (for output). */
+      void
+      update_ghost_values();
+
+      const Vector &
+      velocity() const
+      {
+        return current_v;
+      }
+
+      double
+      time() const
+      {
+        return current_time;
+      }
+
+      unsigned int
+      step_number() const
+      {
+        return n_steps;
+      }
+
+      /** The current step length (s). */
+      double
+      time_step() const
+      {
+        return dt;
+      }
+
+      /** The step of the reference geometry (s). */
+      double
+      initial_time_step() const
+      {
+        return step_control.initial_step();
+      }
+
+      /** The force of the top on the specimen, y (N/m, this process's
+       * share): the reactions of the loaded dofs and the mean force of the
+       * impactor's impulses. */
+      double
+      top_force() const;
+
+      const Statistics &
+      statistics() const
+      {
+        return stats;
+      }
+
+    private:
+      /** Internal forces at the current displacement (into f), the bulk
+       * laws advanced over @p step. */
+      template <bool with_energy>
+      void
+      compute_forces(const double step);
+
+      /** Shorten (or restore) dt for the current deformation; throws
+       * StepFailure when it has fallen below minimum_step_fraction of the
+       * initial step. Collective. */
+      void
+      adapt_time_step();
+
+      /** Throw StepFailure naming the first inverted cell (collective). */
+      [[noreturn]] void
+      report_inverted_cell(const unsigned int cell) const;
+
+      /** Apply the contact corrections of the predicted motion of a step of
+       * length @p dt in which the top moves from @p u_top_old to
+       * @p u_top_new; adds the impactor's impulse they cause to @p impulse
+       * (N s/m). */
+      void
+      correct_contact(const double dt,
+                      const double u_top_old,
+                      const double u_top_new,
+                      double      &impulse);
+
+      MPI_Comm comm;
+      Model    model;
+
+      /** A run stops when the deformation needs a step below this fraction
+       * of the initial one. */
+      static constexpr double minimum_step_fraction = 0.1;
+
+      /** u, v and f, owned and ghost entries. */
+      Vector          current_u, current_v;
+      Vector          current_f;
+      Vector          contact_scratch; // with contact
+      StepSizeControl step_control;
+      SupportPlanes   supports;
+      /** Top dof -> index into top_dofs (with contact). */
+      std::unordered_map<unsigned int, unsigned int> top_slot;
+      std::vector<double> top_reaction;  // per top dof, at the last step
+      std::vector<double> top_increment; // per top dof, scratch
+      /** Whether any process has contact to correct (set each step). */
+      bool contact_active = false;
+      /** Largest bulk eigenvalue of the deformed cells at the last force
+       * evaluation (1/s^2), over all processes. */
+      double bulk_omega2 = 0;
+      /** Flat index of the cell that has it, if this process's. */
+      unsigned int worst_cell   = ~0u;
+      double       dt           = 0;
+      double       current_time = 0;
+      unsigned int n_steps      = 0;
+      Statistics   stats;
     };
   } // namespace Solver
 } // namespace pbx

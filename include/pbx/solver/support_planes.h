@@ -1,0 +1,84 @@
+#ifndef pbx_solver_support_planes_h
+#define pbx_solver_support_planes_h
+
+#include <pbx/mesh/flat_mesh.h>
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace pbx
+{
+  namespace Solver
+  {
+    /**
+     * The impactor face y = L + u_top(t) and the anvil y = 0 as rigid,
+     * frictionless planes. A free node that a step carried through one of
+     * them is stopped there by an impulse on its y component (the hold rule
+     * of contact: g^{n+1} >= min(0, g^n)). The impactor's share is part of
+     * its reaction and work: its impulses over the last steps give a mean
+     * force, part of the nominal stress.
+     */
+    class SupportPlanes
+    {
+    public:
+      /** The free y components of the owned nodes of @p mesh (not fixed,
+       * not on the top), of a specimen of side @p side_length (m);
+       * @p element_size is the band within which nodes are checked again
+       * after a short correction (m). */
+      void
+      initialize(const Mesh::FlatMesh &mesh,
+                 const double          side_length,
+                 const double          element_size);
+
+      /**
+       * Hold the free nodes at the planes after the predictor of a step of
+       * length @p dt in which the top moves from @p u_top_old to
+       * @p u_top_new (m). With @p only, again after a correction that moved
+       * those local dofs by at most @p reach (m). Returns the impactor's
+       * impulse on the specimen (N s/m) and adds to @p loss what the nodes
+       * lose beyond the work of the plane (J/m).
+       */
+      double
+      hold(double                          *u,
+           double                          *v,
+           const double                    *f,
+           const double                     dt,
+           const double                     u_top_old,
+           const double                     u_top_new,
+           double                          &loss,
+           const std::vector<unsigned int> *only  = nullptr,
+           const double                     reach = 0);
+
+      /** Record the impactor's impulse @p impulse (N s/m) of step @p step
+       * of length @p dt (s), besides m a - f of its nodes. */
+      void
+      record(const unsigned int step, const double impulse, const double dt)
+      {
+        impulses[step % window] = {impulse, dt};
+      }
+
+      /** Add to @p force the mean force of the recorded impulses over the
+       * last steps (N/m): a single step's impulse over dt is not a force. */
+      void
+      add_mean_force(double &force) const;
+
+    private:
+      const Mesh::FlatMesh *mesh = nullptr;
+      double                L    = 0;
+      double                band = 0;
+      /** (local y dof, reference y) of the free y components. */
+      std::vector<std::pair<unsigned int, double>> nodes;
+      /** The same by local dof (NaN where none). */
+      std::vector<double> reference_y;
+      /** Entries of nodes within the band of a plane after the last first
+       * pass. */
+      std::vector<unsigned int> near;
+
+      static constexpr unsigned int                 window = 64;
+      std::array<std::pair<double, double>, window> impulses;
+    };
+  } // namespace Solver
+} // namespace pbx
+
+#endif

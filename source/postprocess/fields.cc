@@ -1,0 +1,125 @@
+// The fields: solution_NNNN.pvtu (with one .vtu per process) and
+// solution.pvd, every Output/Field interval.
+
+#include <pbx/base/atomic_file.h>
+#include <pbx/postprocess/postprocessor.h>
+#include <pbx/solver/simulation.h>
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace pbx
+{
+  namespace Postprocess
+  {
+    namespace
+    {
+      class Fields : public Postprocessor
+      {
+      public:
+        void
+        fields(const Solver::Simulation &simulation,
+               const unsigned int        cycle) override
+        {
+          const Mesh::FlatMesh &mesh  = simulation.flat_mesh();
+          const auto           &bulk  = simulation.get_bulk_forces();
+          const auto           &faces = simulation.get_cohesive_forces();
+          const unsigned int    n_active =
+            simulation.triangulation().n_active_cells();
+          dealii::Vector<float> phase(n_active), von_mises(n_active),
+            sxx(n_active), syy(n_active), sxy(n_active), damage(n_active),
+            temperature(n_active), viscous(n_active);
+          for (unsigned int c = 0; c < mesh.n_cells; ++c)
+            {
+              const unsigned int i       = mesh.cell_active_index[c];
+              const auto [s00, s11, s01] = bulk.cauchy_stress(c);
+              sxx[i]                     = s00;
+              syy[i]                     = s11;
+              sxy[i]                     = s01;
+              von_mises[i] =
+                std::sqrt(s00 * s00 - s00 * s11 + s11 * s11 + 3 * s01 * s01);
+              phase[i]       = (c >= mesh.phase_begin[1]) ? 1 : 0;
+              temperature[i] = bulk.temperatures()[c];
+              viscous[i]     = bulk.cumulative_dissipation()[c];
+            }
+          for (unsigned int k = 0; k < mesh.n_faces; ++k)
+            {
+              const double d =
+                faces.damage(mesh, simulation.cohesive_laws(), k);
+              for (unsigned int s = 0; s < 2; ++s)
+                if (mesh.face_cells[2 * k + s] >= 0)
+                  {
+                    const unsigned int i =
+                      mesh.cell_active_index[mesh.face_cells[2 * k + s]];
+                    damage[i] = std::max<float>(damage[i], d);
+                  }
+            }
+
+          dealii::DataOut<2> data_out;
+          data_out.attach_dof_handler(simulation.get_dof_handler());
+          const std::vector<
+            dealii::DataComponentInterpretation::DataComponentInterpretation>
+            vector_interpretation(
+              2,
+              dealii::DataComponentInterpretation::component_is_part_of_vector);
+          data_out.add_data_vector(simulation.get_displacement(),
+                                   std::vector<std::string>(2, "displacement"),
+                                   dealii::DataOut<2>::type_dof_data,
+                                   vector_interpretation);
+          data_out.add_data_vector(simulation.get_velocity(),
+                                   std::vector<std::string>(2, "velocity"),
+                                   dealii::DataOut<2>::type_dof_data,
+                                   vector_interpretation);
+          data_out.add_data_vector(phase, "phase");
+          if (const auto *heat = simulation.get_heat())
+            heat->add_to_data_out(data_out);
+          else
+            data_out.add_data_vector(temperature, "temperature");
+          data_out.add_data_vector(sxx, "stress_xx");
+          data_out.add_data_vector(syy, "stress_yy");
+          data_out.add_data_vector(sxy, "stress_xy");
+          data_out.add_data_vector(von_mises, "von_mises");
+          data_out.add_data_vector(damage, "damage");
+          data_out.add_data_vector(viscous, "viscous_dissipation_density");
+          data_out.build_patches();
+          const dealii::DataOutBase::VtkFlags flags(
+            simulation.time(),
+            cycle,
+            true,
+            dealii::DataOutBase::VtkFlags::best_speed);
+          data_out.set_flags(flags);
+          const MPI_Comm     comm   = simulation.get_mpi_communicator();
+          const std::string &folder = simulation.get_output_directory();
+          const std::string  name =
+            data_out.write_vtu_with_pvtu_record(folder + "/",
+                                                "solution",
+                                                cycle,
+                                                comm,
+                                                4);
+          records.emplace_back(simulation.time(), name);
+          if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+            {
+              std::ostringstream pvd;
+              dealii::DataOutBase::write_pvd_record(pvd, records);
+              write_atomically(folder + "/solution.pvd", pvd.str());
+            }
+        }
+
+      private:
+        std::vector<std::pair<double, std::string>> records;
+      };
+    } // namespace
+
+    PBX_REGISTER_POSTPROCESSOR(
+      Fields,
+      "fields",
+      "solution_NNNN.pvtu and solution.pvd for ParaView, every Output/Field "
+      "interval: displacement, velocity, phase, temperature, Cauchy stress "
+      "(xx, yy, xy, von Mises), cohesive damage and viscous dissipation")
+  } // namespace Postprocess
+} // namespace pbx

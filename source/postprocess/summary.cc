@@ -1,0 +1,141 @@
+// The summary: summary.txt at the end of the run (written atomically), with
+// the figures of the stress-strain curve, the hot spots, the cracks,
+// contact, the ledger, the steps and their cost; in test mode, rounded
+// figures on the screen.
+
+#include <pbx/base/atomic_file.h>
+#include <pbx/base/output_format.h>
+#include <pbx/heat/temperature_field.h>
+#include <pbx/postprocess/postprocessor.h>
+#include <pbx/solver/simulation.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+namespace pbx
+{
+  namespace Postprocess
+  {
+    namespace
+    {
+      class Summary : public Postprocessor
+      {
+      public:
+        void
+        history_row(const Solver::Simulation &, const HistoryRow &row) override
+        {
+          const auto &friction = row.energies.friction;
+          if (friction_onset_strain < 0 &&
+              friction[0] + friction[1] + friction[2] > 0)
+            friction_onset_strain = row.point.strain;
+        }
+
+        void
+        finish(const Solver::Simulation &simulation, const RunEnd &end) override
+        {
+          const MPI_Comm comm   = simulation.get_mpi_communicator();
+          const auto     failed = simulation.failed_faces();
+          // faces handed to contact, node pairs and slave nodes in contact
+          std::vector<unsigned int> contact_counts(3, 0);
+          if (const auto *contact = simulation.get_contact())
+            {
+              const auto c      = contact->statistics();
+              contact_counts[0] = c.faces;
+              contact_counts[1] = c.closed_pairs;
+              contact_counts[2] = c.closed_slaves;
+            }
+          MPI_Allreduce(MPI_IN_PLACE,
+                        contact_counts.data(),
+                        contact_counts.size(),
+                        MPI_UNSIGNED,
+                        MPI_SUM,
+                        comm);
+          const double max_penetration = simulation.max_contact_penetration();
+          const Solver::Energies e     = simulation.energies();
+          std::ostringstream     heat_summary;
+          if (const auto *heat = simulation.get_heat())
+            heat->write_summary(heat_summary);
+          else
+            heat_summary << "max_temperature: "
+                         << simulation.get_loading().initial_temperature
+                         << "\n";
+          if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+            return;
+
+          const CurveFigures curve = analyse_curve(simulation.get_history());
+          const double       residual_relative =
+            e.external_work != 0 ? e.residual() / e.external_work : 0;
+          const auto        &stepping = simulation.get_time_stepping();
+          const auto        &stats    = stepping.statistics();
+          const auto        &mesh     = simulation.flat_mesh();
+          const unsigned int n_steps  = std::max(1u, simulation.step_number());
+
+          std::ostringstream s;
+          s << "peak_stress: " << curve.peak.stress << "\n"
+            << "strain_at_peak: " << curve.peak.strain << "\n"
+            << "prepeak_slope: " << curve.prepeak_slope << "\n"
+            << "friction_onset_strain: "
+            << (friction_onset_strain < 0 ? std::string("none") :
+                                            format(friction_onset_strain))
+            << "\n"
+            << heat_summary.str() << "failed_faces_grain: " << failed[0] << "\n"
+            << "failed_faces_matrix: " << failed[1] << "\n"
+            << "failed_faces_interface: " << failed[2] << "\n"
+            << "contact_faces: " << contact_counts[0] << "\n"
+            << "contact_closed_pairs: " << contact_counts[1] << "\n"
+            << "contact_closed_nodes: " << contact_counts[2] << "\n"
+            << "contact_max_penetration: " << max_penetration << "\n"
+            << "contact_sweeps_per_step: "
+            << static_cast<double>(stats.contact_sweeps) / n_steps << "\n"
+            << "energy_residual_relative: " << residual_relative << "\n"
+            << "steps: " << simulation.step_number() << "\n"
+            << "time_step: " << stepping.initial_time_step() << "\n"
+            << "time_step_min: " << stats.smallest_step << "\n"
+            << "time_step_changes: " << stats.step_changes << "\n"
+            << "end_time: " << simulation.time() << "\n"
+            << "interrupted: " << (end.interrupted ? "yes" : "no") << "\n"
+            << (end.stop_reason.empty() ?
+                  std::string() :
+                  "stopped_by: " + end.stop_reason + "\n")
+            << "wall_time: " << end.wall_time << "\n"
+            << "step_time_ms: " << 1e3 * stats.step_seconds / n_steps << "\n"
+            << "cell_loop_ns_per_cell: "
+            << 1e9 * stats.cell_seconds / n_steps / std::max(1u, mesh.n_cells)
+            << "\n"
+            << "face_loop_ns_per_face: "
+            << 1e9 * stats.face_seconds / n_steps / std::max(1u, mesh.n_faces)
+            << "\n"
+            << "contact_ms_per_step: " << 1e3 * stats.contact_seconds / n_steps
+            << "\n";
+          write_atomically(simulation.get_output_directory() + "/summary.txt",
+                           s.str());
+
+          if (simulation.in_test_mode())
+            std::cout << "summary:\n"
+                      << "  peak_stress/MPa: "
+                      << rounded(curve.peak.stress * 1e-6, 5)
+                      << "\n  strain_at_peak/%: "
+                      << rounded(curve.peak.strain * 100, 5)
+                      << "\n  failed_faces: " << failed[0] << " " << failed[1]
+                      << " " << failed[2]
+                      << "\n  steps: " << simulation.step_number() << "\n";
+          else
+            std::cout << "\n" << s.str();
+        }
+
+      private:
+        double friction_onset_strain = -1; // none yet
+      };
+    } // namespace
+
+    PBX_REGISTER_POSTPROCESSOR(
+      Summary,
+      "summary",
+      "summary.txt at the end: peak stress and pre-peak slope, hot spots, "
+      "failed faces, contact, the relative energy residual, the steps and "
+      "their cost")
+  } // namespace Postprocess
+} // namespace pbx

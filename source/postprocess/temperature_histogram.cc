@@ -1,0 +1,51 @@
+// The temperature histogram: temperature_histogram.csv, a block of rows
+// with every field output (with heat on).
+
+#include <pbx/heat/temperature_field.h>
+#include <pbx/postprocess/postprocessor.h>
+#include <pbx/solver/simulation.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <fstream>
+#include <iomanip>
+
+namespace pbx
+{
+  namespace Postprocess
+  {
+    namespace
+    {
+      class TemperatureHistogram : public Postprocessor
+      {
+      public:
+        void
+        fields(const Solver::Simulation &simulation,
+               const unsigned int        cycle) override
+        {
+          const Heat::TemperatureField *heat = simulation.get_heat();
+          if (heat == nullptr)
+            return;
+          std::ofstream histogram;
+          if (dealii::Utilities::MPI::this_mpi_process(
+                simulation.get_mpi_communicator()) == 0)
+            {
+              histogram.open(simulation.get_output_directory() +
+                               "/temperature_histogram.csv",
+                             cycle == 0 ? std::ios::out : std::ios::app);
+              histogram << std::setprecision(10);
+              if (cycle == 0)
+                histogram << Heat::TemperatureField::histogram_header() << '\n';
+            }
+          heat->write_histogram(histogram, simulation.time());
+        }
+      };
+    } // namespace
+
+    PBX_REGISTER_POSTPROCESSOR(
+      TemperatureHistogram,
+      "temperature histogram",
+      "temperature_histogram.csv with every field output (with heat on): the "
+      "area fraction of each phase per temperature bin")
+  } // namespace Postprocess
+} // namespace pbx

@@ -1,0 +1,115 @@
+#include <pbx/solver/support_planes.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pbx
+{
+  namespace Solver
+  {
+    void
+    SupportPlanes::initialize(const Mesh::FlatMesh &flat_mesh,
+                              const double          side_length,
+                              const double          element_size)
+    {
+      mesh = &flat_mesh;
+      L    = side_length;
+      band = element_size;
+      impulses.fill({0., 0.});
+      std::vector<bool> prescribed(flat_mesh.inverse_mass.size(), false);
+      for (const auto *dofs : {&flat_mesh.fixed_dofs, &flat_mesh.top_dofs})
+        for (const unsigned int i : *dofs)
+          prescribed[i] = true;
+      nodes.clear();
+      reference_y.assign(flat_mesh.inverse_mass.size(),
+                         std::numeric_limits<double>::quiet_NaN());
+      for (unsigned int c = 0; c < flat_mesh.n_cells; ++c)
+        for (unsigned int a = 0; a < 3; ++a)
+          {
+            const unsigned int i = flat_mesh.cell_dofs[6 * c + 2 * a + 1];
+            if (i < prescribed.size() && !prescribed[i])
+              {
+                reference_y[i] = flat_mesh.cell_vertices[6 * c + 2 * a + 1];
+                nodes.emplace_back(i, reference_y[i]);
+              }
+          }
+    }
+
+    double
+    SupportPlanes::hold(double                          *u,
+                        double                          *v,
+                        const double                    *f,
+                        const double                     dt,
+                        const double                     u_top_old,
+                        const double                     u_top_new,
+                        double                          &loss,
+                        const std::vector<unsigned int> *only,
+                        const double                     reach)
+    {
+      const double top_old = L + u_top_old, top_new = L + u_top_new;
+      const double v_plane     = (u_top_new - u_top_old) / dt;
+      double       impulse_top = 0, lost = 0;
+      const auto   hold_one = [&](const unsigned int i, const double Y) {
+        const double y = Y + u[i], y_old = y - dt * v[i];
+        double       du = 0, plane_velocity = 0;
+        bool         at_top = false;
+        if (top_new - y < std::min(0., top_old - y_old))
+          {
+            du             = (top_new - y) - std::min(0., top_old - y_old);
+            plane_velocity = v_plane;
+            at_top         = true;
+          }
+        else if (y < std::min(0., y_old))
+          du = std::min(0., y_old) - y;
+        else
+          return;
+        const double v_old = v[i] - dt * f[i] * mesh->inverse_mass[i];
+        const double J     = mesh->mass.local_element(i) * du / dt;
+        v[i] += du / dt;
+        u[i] += du;
+        // work of J on the node, J (v^{n+1/2,+} + v^{n-1/2,+})/2
+        lost += J * plane_velocity - 0.5 * J * (v[i] + v_old);
+        if (at_top)
+          impulse_top += J;
+      };
+      // A node farther than the band from both planes after the first pass
+      // cannot be carried through one by a later correction shorter than
+      // the band: then only the nodes within it are checked again.
+      if (only == nullptr)
+        {
+          near.clear();
+          for (unsigned int k = 0; k < nodes.size(); ++k)
+            {
+              const auto &[i, Y] = nodes[k];
+              hold_one(i, Y);
+              const double y = Y + u[i];
+              if (y < band || top_new - y < band)
+                near.push_back(k);
+            }
+        }
+      else if (reach <= band)
+        for (const unsigned int k : near)
+          hold_one(nodes[k].first, nodes[k].second);
+      else
+        for (const unsigned int i : *only)
+          if (i < reference_y.size() && !std::isnan(reference_y[i]))
+            hold_one(i, reference_y[i]);
+      loss += lost;
+      return impulse_top;
+    }
+
+    void
+    SupportPlanes::add_mean_force(double &force) const
+    {
+      double impulse = 0, duration = 0;
+      for (const auto &[j, dt_j] : impulses)
+        {
+          impulse += j;
+          duration += dt_j;
+        }
+      if (duration > 0)
+        force += impulse / duration;
+    }
+  } // namespace Solver
+} // namespace pbx

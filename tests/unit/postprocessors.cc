@@ -1,0 +1,131 @@
+// The postprocessors: the registry (every name with a description), the
+// selection Output/Postprocessors (only the selected outputs are written,
+// an unknown name is refused), and the figures of the stress-strain curve
+// against a curve whose peak and slope are known exactly.
+
+#include <pbx/postprocess/curve_analysis.h>
+#include <pbx/postprocess/postprocessor.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "../simulation_helper.h"
+#include "../tests.h"
+
+namespace
+{
+  /** Run a small uniform specimen for 0.1 us into @p folder, writing what
+   * @p selection names; the run's own output is not compared. */
+  void
+  run_with(const std::string &folder, const std::string &selection)
+  {
+    std::filesystem::remove_all(folder);
+    pbx_tests::SimulationFromText s(
+      "subsection Geometry\n set Side length = 0.3e-3\n"
+      " set Element size = 30e-6\nend\n"
+      "subsection Microstructure\n set Type = uniform\nend\n"
+      "subsection Time\n set End time = 1e-7\nend\n"
+      "subsection Output\n set Directory = " +
+      folder + "\n set Postprocessors = " + selection +
+      "\n set Test mode = true\nend\n");
+    std::ostringstream quiet;
+    auto *const        console = std::cout.rdbuf(quiet.rdbuf());
+    s->run();
+    std::cout.rdbuf(console);
+  }
+
+  bool
+  exists(const std::string &folder, const std::string &name)
+  {
+    return std::filesystem::exists(folder + "/" + name);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  using pbx_tests::check;
+  namespace P = pbx::Postprocess;
+
+  // The registry.
+  {
+    const auto &entries   = P::PostprocessorFactory::registry().entries();
+    bool        described = true;
+    for (const auto &[name, entry] : entries)
+      {
+        std::cout << "postprocessor: " << name << std::endl;
+        described = described && entry.description.size() > 20;
+      }
+    check(entries.size() == 5, "five postprocessors registered");
+    check(described, "each with a description");
+  }
+
+  // Curve figures. Linear up to the peak at strain 5 % with slope 7 GPa,
+  // then softening; the slope is fitted between 20 % and 80 % of the peak.
+  {
+    std::vector<P::HistoryPoint> curve;
+    const double                 E = 7e9, peak_strain = 0.05;
+    for (unsigned int i = 0; i <= 100; ++i)
+      {
+        const double e = 0.001 * i;
+        curve.push_back({1e-8 * i,
+                         e,
+                         e <= peak_strain ?
+                           E * e :
+                           E * peak_strain - 20e9 * (e - peak_strain)});
+      }
+    const P::CurveFigures figures = P::analyse_curve(curve);
+    check(figures.peak.strain == 0.05 && figures.peak.stress == E * 0.05,
+          "peak at the last row of the rising branch");
+    check(pbx_tests::relative_error(figures.prepeak_slope, E) < 1e-12,
+          "pre-peak slope exact on a linear rise",
+          std::to_string(figures.prepeak_slope));
+    // A curve with a single row in the window has no slope.
+    const P::CurveFigures short_curve =
+      P::analyse_curve({{0, 0, 0}, {1, 0.01, 1e6}, {2, 0.02, 0.5e6}});
+    check(std::isnan(short_curve.prepeak_slope),
+          "fewer than two rows in the window: no slope (NaN)");
+    const P::CurveFigures empty = P::analyse_curve({});
+    check(empty.peak.stress == 0 && std::isnan(empty.prepeak_slope),
+          "an empty curve: peak 0, no slope");
+  }
+
+  // The selection.
+  {
+    const std::string a = "only_history";
+    run_with(a, "history");
+    check(exists(a, "stress_strain.csv") && exists(a, "energy.csv"),
+          "history: stress_strain.csv and energy.csv written");
+    check(!exists(a, "summary.txt") && !exists(a, "solution.pvd") &&
+            !exists(a, "cracks.pvd"),
+          "history: no summary, fields or cracks");
+
+    const std::string b = "summary_and_fields";
+    run_with(b, "summary, fields");
+    check(exists(b, "summary.txt") && exists(b, "solution.pvd") &&
+            exists(b, "solution_0000.pvtu"),
+          "summary, fields: summary.txt and the fields written");
+    check(!exists(b, "stress_strain.csv") && !exists(b, "cracks.pvd"),
+          "summary, fields: no history files, no cracks");
+  }
+
+  // An unknown name is refused when the file is read.
+  {
+    dealii::ParameterHandler prm;
+    pbx::Solver::Simulation::declare_parameters(prm);
+    bool refused = false;
+    try
+      {
+        prm.parse_input_from_string(
+          "subsection Output\n set Postprocessors = history, sumary\nend\n",
+          "test");
+      }
+    catch (const dealii::ExceptionBase &)
+      {
+        refused = true;
+      }
+    check(refused, "an unknown postprocessor name is refused");
+  }
+  return pbx_tests::exit_code();
+}
