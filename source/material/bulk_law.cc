@@ -11,14 +11,18 @@ namespace pbx
   namespace Material
   {
     double
-    BulkLaw::shear_modulus() const
+    BulkLaw::poissons_ratio() const
     {
       // M/E = r = (1 - nu)/((1 + nu)(1 - 2 nu)) solved for nu.
-      const double E = youngs_modulus();
-      const double r = dilatational_modulus() / E;
-      const double nu =
-        ((1 - r) + std::sqrt(std::max(0., (r - 1) * (9 * r - 1)))) / (4 * r);
-      return E / (2 * (1 + nu));
+      const double r = dilatational_modulus() / youngs_modulus();
+      return ((1 - r) + std::sqrt(std::max(0., (r - 1) * (9 * r - 1)))) /
+             (4 * r);
+    }
+
+    double
+    BulkLaw::shear_modulus() const
+    {
+      return youngs_modulus() / (2 * (1 + poissons_ratio()));
     }
 
 

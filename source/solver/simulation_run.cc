@@ -156,17 +156,15 @@ namespace pbx
         {
           // Modulus of the bulk beside the surface: the softer phase for
           // the zone length, the stiffer one for the stiffness ratio.
-          const auto  &a = *phases[t == Cohesive::matrix ? 0 : 1].law;
-          const auto  &b = *phases[t == Cohesive::grain ? 1 : 0].law;
-          const double E_soft =
-            std::min(a.youngs_modulus(), b.youngs_modulus());
+          const auto  &a    = *phases[t == Cohesive::matrix ? 0 : 1].law;
+          const auto  &b    = *phases[t == Cohesive::grain ? 1 : 0].law;
+          const auto  &soft = a.youngs_modulus() <= b.youngs_modulus() ? a : b;
           const double E_stiff =
             std::max(a.youngs_modulus(), b.youngs_modulus());
-          const double nu_soft = 0.25; // E' ~ E/(1-nu^2): 0.25 is conservative
-          const auto   criteria =
+          const auto criteria =
             Cohesive::zone_criteria(cohesive->law(t).parameters(),
-                                    E_soft,
-                                    nu_soft,
+                                    soft.youngs_modulus(),
+                                    soft.poissons_ratio(),
                                     E_stiff,
                                     h);
           pcout << "    " << std::setw(9) << std::left << Cohesive::type_name(t)

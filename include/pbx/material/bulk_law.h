@@ -67,8 +67,15 @@ namespace pbx
       youngs_modulus() const = 0;
 
       /**
+       * Instantaneous Poisson's ratio, derived from youngs_modulus() and
+       * dilatational_modulus() of an isotropic solid.
+       */
+      double
+      poissons_ratio() const;
+
+      /**
        * Instantaneous shear modulus (Pa). The default derives it from
-       * youngs_modulus() and dilatational_modulus() of an isotropic solid.
+       * youngs_modulus() and poissons_ratio().
        */
       virtual double
       shear_modulus() const;
