@@ -92,6 +92,18 @@ namespace pbx
         }
     }
 
+    std::array<double, 2>
+    BulkForces::integrated_nominal_stress(const Mesh::FlatMesh &mesh) const
+    {
+      std::array<double, 2> integral = {{0, 0}};
+      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        {
+          integral[0] += mesh.cell_area[c] * P[4 * c];
+          integral[1] += mesh.cell_area[c] * P[4 * c + 3];
+        }
+      return integral;
+    }
+
     double
     BulkForces::strain_energy(const Mesh::FlatMesh &mesh) const
     {

@@ -223,6 +223,7 @@ namespace pbx
                           if (!sliding_bottom || X[0] < tolerance)
                             fixed_dofs.push_back(d[0]);
                           fixed_dofs.push_back(d[1]);
+                          bottom_dofs.push_back(d[1]);
                         }
                       else
                         top_dofs.push_back(d[1]);
@@ -278,6 +279,9 @@ namespace pbx
       std::sort(fixed_dofs.begin(), fixed_dofs.end());
       fixed_dofs.erase(std::unique(fixed_dofs.begin(), fixed_dofs.end()),
                        fixed_dofs.end());
+      std::sort(bottom_dofs.begin(), bottom_dofs.end());
+      bottom_dofs.erase(std::unique(bottom_dofs.begin(), bottom_dofs.end()),
+                        bottom_dofs.end());
       std::sort(top_dofs.begin(), top_dofs.end());
       top_dofs.erase(std::unique(top_dofs.begin(), top_dofs.end()),
                      top_dofs.end());

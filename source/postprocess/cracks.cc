@@ -1,7 +1,6 @@
 // The cracks: the failed faces as line cells, cracks_NNNN.pvtu and
 // cracks.pvd, with every field output.
 
-#include <pbx/base/atomic_file.h>
 #include <pbx/postprocess/postprocessor.h>
 #include <pbx/solver/simulation.h>
 
@@ -86,6 +85,7 @@ namespace pbx
             out << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n"
                 << "</VTKFile>\n";
           }
+          std::ostringstream pvd; // process 0
           if (rank == 0)
             {
               std::ofstream out(folder + "/" + stem + ".pvtu");
@@ -101,10 +101,9 @@ namespace pbx
                     << dealii::Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
               out << "</PUnstructuredGrid>\n</VTKFile>\n";
               records.emplace_back(simulation.time(), stem + ".pvtu");
-              std::ostringstream pvd;
               dealii::DataOutBase::write_pvd_record(pvd, records);
-              write_atomically(folder + "/cracks.pvd", pvd.str());
             }
+          write_on_root(comm, folder + "/cracks.pvd", pvd.str());
         }
 
       private:

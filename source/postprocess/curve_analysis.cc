@@ -32,6 +32,9 @@ namespace pbx
               n += 1;
             }
         }
+      for (std::size_t i = i_peak + 1; i < curve.size(); ++i)
+        if (peak > 0 && curve[i].stress <= 0.98 * peak)
+          result.peak_inside = true;
       result.prepeak_slope = n >= 2 && (n * sxx - sx * sx) > 0 ?
                                (n * sxy - sx * sy) / (n * sxx - sx * sx) :
                                std::nan("");

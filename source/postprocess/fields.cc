@@ -1,7 +1,6 @@
 // The fields: solution_NNNN.pvtu (with one .vtu per process) and
 // solution.pvd, every Output/Field interval.
 
-#include <pbx/base/atomic_file.h>
 #include <pbx/postprocess/postprocessor.h>
 #include <pbx/solver/simulation.h>
 
@@ -102,12 +101,10 @@ namespace pbx
                                                 comm,
                                                 4);
           records.emplace_back(simulation.time(), name);
+          std::ostringstream pvd;
           if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-            {
-              std::ostringstream pvd;
-              dealii::DataOutBase::write_pvd_record(pvd, records);
-              write_atomically(folder + "/solution.pvd", pvd.str());
-            }
+            dealii::DataOutBase::write_pvd_record(pvd, records);
+          write_on_root(comm, folder + "/solution.pvd", pvd.str());
         }
 
       private:

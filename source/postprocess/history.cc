@@ -43,7 +43,9 @@ namespace pbx
                                          ": cannot write into it"));
           if (!root)
             return;
-          stress_strain << std::setprecision(10) << "time,strain,stress\n";
+          stress_strain << std::setprecision(10)
+                        << "time,strain,stress,top_reaction,bottom_reaction,"
+                           "lateral_stress\n";
           energy << std::setprecision(10)
                  << "time,external_work,kinetic,strain_energy,"
                     "cohesive_recoverable,fracture_grain,fracture_matrix,"
@@ -61,7 +63,9 @@ namespace pbx
           const HistoryPoint     &point = row.point;
           const Solver::Energies &e     = row.energies;
           stress_strain << point.time << ',' << point.strain << ','
-                        << point.stress << '\n';
+                        << point.stress << ',' << point.top_reaction << ','
+                        << point.bottom_reaction << ',' << point.lateral_stress
+                        << '\n';
           energy << simulation.time() << ',' << e.external_work << ','
                  << e.kinetic << ',' << e.strain_energy << ','
                  << e.cohesive_recoverable << ',' << e.fracture[0] << ','
@@ -76,10 +80,13 @@ namespace pbx
         void
         finish(const Solver::Simulation &simulation, const RunEnd &) override
         {
+          stress_strain.close();
+          energy.close();
           if (!simulation.in_test_mode())
             return;
-          const Solver::Energies e = simulation.energies();
-          if (!stress_strain.is_open())
+          const Solver::Energies e = simulation.energies(); // collective
+          if (dealii::Utilities::MPI::this_mpi_process(
+                simulation.get_mpi_communicator()) != 0)
             return;
           const auto &history = simulation.get_history();
           std::cout << "stress-strain (every 5th row): time/us, strain/%, "

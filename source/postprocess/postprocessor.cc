@@ -1,3 +1,4 @@
+#include <pbx/base/atomic_file.h>
 #include <pbx/postprocess/postprocessor.h>
 
 #include <deal.II/base/utilities.h>
@@ -8,6 +9,26 @@ namespace pbx
 {
   namespace Postprocess
   {
+    void
+    write_on_root(const MPI_Comm     comm,
+                  const std::string &path,
+                  const std::string &text)
+    {
+      std::string problem;
+      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+        try
+          {
+            write_atomically(path, text);
+          }
+        catch (const std::exception &e)
+          {
+            problem = e.what();
+          }
+      problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+      AssertThrow(problem.empty(),
+                  dealii::ExcMessage("Cannot write " + path + ": " + problem));
+    }
+
     namespace PostprocessorFactory
     {
       Registry<Declarer, Creator> &

@@ -3,7 +3,6 @@
 // contact, the ledger, the steps and their cost; in test mode, rounded
 // figures on the screen.
 
-#include <pbx/base/atomic_file.h>
 #include <pbx/base/output_format.h>
 #include <pbx/heat/temperature_field.h>
 #include <pbx/postprocess/postprocessor.h>
@@ -47,12 +46,10 @@ namespace pbx
               contact_counts[1] = c.closed_pairs;
               contact_counts[2] = c.closed_slaves;
             }
-          MPI_Allreduce(MPI_IN_PLACE,
-                        contact_counts.data(),
-                        contact_counts.size(),
-                        MPI_UNSIGNED,
-                        MPI_SUM,
-                        comm);
+          dealii::Utilities::MPI::sum(
+            dealii::ArrayView<const unsigned int>(contact_counts),
+            comm,
+            dealii::ArrayView<unsigned int>(contact_counts));
           const double max_penetration = simulation.max_contact_penetration();
           const Solver::Energies e     = simulation.energies();
           std::ostringstream     heat_summary;
@@ -62,9 +59,6 @@ namespace pbx
             heat_summary << "max_temperature: "
                          << simulation.get_loading().initial_temperature
                          << "\n";
-          if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-            return;
-
           const CurveFigures curve = analyse_curve(simulation.get_history());
           const double       residual_relative =
             e.external_work != 0 ? e.residual() / e.external_work : 0;
@@ -77,6 +71,7 @@ namespace pbx
           s << "peak_stress: " << curve.peak.stress << "\n"
             << "strain_at_peak: " << curve.peak.strain << "\n"
             << "prepeak_slope: " << curve.prepeak_slope << "\n"
+            << "peak_inside_run: " << (curve.peak_inside ? "yes" : "no") << "\n"
             << "friction_onset_strain: "
             << (friction_onset_strain < 0 ? std::string("none") :
                                             format(friction_onset_strain))
@@ -110,9 +105,11 @@ namespace pbx
             << "\n"
             << "contact_ms_per_step: " << 1e3 * stats.contact_seconds / n_steps
             << "\n";
-          write_atomically(simulation.get_output_directory() + "/summary.txt",
-                           s.str());
-
+          write_on_root(comm,
+                        simulation.get_output_directory() + "/summary.txt",
+                        s.str());
+          if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+            return;
           if (simulation.in_test_mode())
             std::cout << "summary:\n"
                       << "  peak_stress/MPa: "

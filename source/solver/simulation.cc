@@ -3,18 +3,14 @@
 // simulation_run.cc and the postprocessors (source/postprocess/).
 
 #include <pbx/base/parameter_file.h>
+#include <pbx/contact/flat_mesh_view.h>
 #include <pbx/solver/simulation.h>
 
-#include <deal.II/base/array_view.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/fe/fe_simplex_p.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 #include <unistd.h>
 #if defined(__SSE__)
@@ -208,6 +204,9 @@ namespace pbx
       test_mode           = prm.get_bool("Test mode");
       postprocessor_names = prm.get("Postprocessors");
       prm.leave_subsection();
+      if (postprocessor_names.empty())
+        pcout << "Warning: Output/Postprocessors is empty: the run writes no "
+                 "results but the parameter and microstructure files.\n";
       AssertThrow(!output_directory.empty(),
                   dealii::ExcMessage("Output/Directory must not be empty."));
       {

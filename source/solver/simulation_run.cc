@@ -7,6 +7,7 @@
 #include <pbx/microstructure/statistics.h>
 #include <pbx/solver/simulation.h>
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
@@ -73,12 +74,26 @@ namespace pbx
     HistoryPoint
     Simulation::nominal_state() const
     {
-      const double force_y =
-        dealii::Utilities::MPI::sum(stepping.top_force(), comm);
+      // One reduction: the two reactions and the integrals of P_xx, P_yy.
+      const auto            P    = bulk_forces.integrated_nominal_stress(mesh);
+      std::array<double, 4> sums = {
+        {stepping.top_force(), stepping.bottom_force(), P[0], P[1]}};
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums),
+                                  comm,
+                                  dealii::ArrayView<double>(sums));
       const double t = stepping.time();
       const double L = geometry.side_length;
-      // Compression positive: the platen pushes down (negative reaction).
-      return {t, -loading.displacement(t) / L, -force_y / L};
+      // Compression positive: the platen pushes down (negative force), the
+      // anvil up, and a compressed cell has P_yy < 0.
+      // (+ 0. turns the -0 of an unloaded specimen into 0)
+      HistoryPoint point;
+      point.time            = t;
+      point.strain          = -loading.displacement(t) / L;
+      point.stress          = -sums[3] / (L * L) + 0.;
+      point.top_reaction    = -sums[0] / L + 0.;
+      point.bottom_reaction = sums[1] / L + 0.;
+      point.lateral_stress  = -sums[2] / (L * L) + 0.;
+      return point;
     }
 
     std::array<unsigned int, 3>
@@ -367,11 +382,9 @@ namespace pbx
       Postprocess::RunEnd end;
       end.interrupted = interrupted;
       end.stop_reason = stop_reason;
+      end.wall_time   = timer.wall_time();
       for (const auto &p : postprocessors)
-        {
-          end.wall_time = timer.wall_time();
-          p->finish(*this, end);
-        }
+        p->finish(*this, end);
       if (!stop_reason.empty())
         {
           std::ostringstream where;

@@ -17,6 +17,7 @@ namespace pbx
       L    = side_length;
       band = element_size;
       impulses.fill({0., 0.});
+      anvil_impulses.fill(0.);
       std::vector<bool> prescribed(flat_mesh.inverse_mass.size(), false);
       for (const auto *dofs : {&flat_mesh.fixed_dofs, &flat_mesh.top_dofs})
         for (const unsigned int i : *dofs)
@@ -44,6 +45,7 @@ namespace pbx
                         const double                     u_top_old,
                         const double                     u_top_new,
                         double                          &loss,
+                        double                          &anvil_impulse,
                         const std::vector<unsigned int> *only,
                         const double                     reach)
     {
@@ -72,6 +74,8 @@ namespace pbx
         lost += J * plane_velocity - 0.5 * J * (v[i] + v_old);
         if (at_top)
           impulse_top += J;
+        else
+          anvil_impulse += J;
       };
       // A node farther than the band from both planes after the first pass
       // cannot be carried through one by a later correction shorter than
@@ -110,6 +114,18 @@ namespace pbx
         }
       if (duration > 0)
         force += impulse / duration;
+    }
+
+    double
+    SupportPlanes::anvil_mean_force() const
+    {
+      double impulse = 0, duration = 0;
+      for (unsigned int k = 0; k < window; ++k)
+        {
+          impulse += anvil_impulses[k];
+          duration += impulses[k].second;
+        }
+      return duration > 0 ? impulse / duration : 0.;
     }
   } // namespace Solver
 } // namespace pbx

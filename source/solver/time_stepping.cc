@@ -104,6 +104,8 @@ namespace pbx
           contact_scratch.reinit(mesh.partitioner);
           for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
             top_slot[mesh.top_dofs[k]] = k;
+          for (unsigned int k = 0; k < mesh.bottom_dofs.size(); ++k)
+            bottom_slot[mesh.bottom_dofs[k]] = k;
         }
       supports.initialize(mesh, model.side_length, model.element_size);
       top_reaction.assign(mesh.top_dofs.size(), 0);
@@ -139,6 +141,16 @@ namespace pbx
         force_y += r;
       supports.add_mean_force(force_y);
       return force_y;
+    }
+
+    double
+    TimeStepping::bottom_force() const
+    {
+      // m a = f + r with a = 0
+      double force_y = 0;
+      for (const unsigned int i : model.mesh->bottom_dofs)
+        force_y -= current_f.local_element(i);
+      return force_y + supports.anvil_mean_force();
     }
 
     // ---------------------------------------------------------------------
@@ -267,8 +279,15 @@ namespace pbx
           u[i]                 = u_top;
           v[i]                 = du_top[k] / dt; // the motion of this step
         }
-      double support_impulse =
-        supports.hold(u, v, f, dt, u_top_old, u_top, ledger.contact_loss);
+      double anvil_impulse   = 0;
+      double support_impulse = supports.hold(u,
+                                             v,
+                                             f,
+                                             dt,
+                                             u_top_old,
+                                             u_top,
+                                             ledger.contact_loss,
+                                             anvil_impulse);
       current_u.update_ghost_values();
 
       // Contact: correct the predicted motion by impulses so that failed
@@ -277,7 +296,11 @@ namespace pbx
         {
           const auto contact_start = std::chrono::steady_clock::now();
           if (contact_active)
-            correct_contact(dt, u_top_old, u_top, support_impulse);
+            correct_contact(dt,
+                            u_top_old,
+                            u_top,
+                            support_impulse,
+                            anvil_impulse);
           stats.contact_seconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                           contact_start)
@@ -315,7 +338,7 @@ namespace pbx
       // impulse over dt is not a force.
       const double v_plane = (u_top - u_top_old) / dt;
       ledger.external_work += work + support_impulse * v_plane;
-      supports.record(n_steps, support_impulse, dt);
+      supports.record(n_steps, support_impulse, anvil_impulse, dt);
 
       // Thermal step with the heat of the steps since the last one
       // (operator splitting); the cell temperatures feed the WLF shift of the
@@ -334,7 +357,8 @@ namespace pbx
     TimeStepping::correct_contact(const double dt,
                                   const double u_top_old,
                                   const double u_top_new,
-                                  double      &impulse)
+                                  double      &impulse,
+                                  double      &anvil_impulse)
     {
       Contact::ContactSurfaces &contact = *model.contact;
       EnergyLedger             &ledger  = *model.ledger;
@@ -351,6 +375,8 @@ namespace pbx
       for (const auto &[i, j] : step.boundary_impulses)
         if (top_slot.find(i) != top_slot.end())
           impulse -= j;
+        else if (bottom_slot.find(i) != bottom_slot.end())
+          anvil_impulse -= j;
       for (unsigned int t = 0; t < 3; ++t)
         ledger.friction[t] += step.friction.work[t];
       ledger.contact_loss += step.normal_loss;
@@ -367,6 +393,7 @@ namespace pbx
                                u_top_old,
                                u_top_new,
                                ledger.contact_loss,
+                               anvil_impulse,
                                &contact.touched_dofs(),
                                contact.largest_correction());
       current_u.update_ghost_values();

@@ -15,7 +15,8 @@
 namespace
 {
   /** Run a small uniform specimen for 0.1 us into @p folder, writing what
-   * @p selection names; the run's own output is not compared. */
+   * @p selection names. The set-up report is compared; what the run
+   * prints is not. */
   void
   run_with(const std::string &folder, const std::string &selection)
   {
@@ -30,7 +31,15 @@ namespace
       "\n set Test mode = true\nend\n");
     std::ostringstream quiet;
     auto *const        console = std::cout.rdbuf(quiet.rdbuf());
-    s->run();
+    try
+      {
+        s->run();
+      }
+    catch (...)
+      {
+        std::cout.rdbuf(console);
+        throw;
+      }
     std::cout.rdbuf(console);
   }
 
@@ -57,12 +66,17 @@ main(int argc, char **argv)
         std::cout << "postprocessor: " << name << std::endl;
         described = described && entry.description.size() > 20;
       }
-    check(entries.size() == 5, "five postprocessors registered");
+    bool all = true;
+    for (const std::string name :
+         {"cracks", "fields", "history", "summary", "temperature histogram"})
+      all = all && entries.count(name) == 1;
+    check(all, "the five outputs are registered postprocessors");
     check(described, "each with a description");
   }
 
   // Curve figures. Linear up to the peak at strain 5 % with slope 7 GPa,
-  // then softening; the slope is fitted between 20 % and 80 % of the peak.
+  // then softening; the slope is fitted between 20 % and 80 % of the peak;
+  // the peak is inside the run when the stress falls by 2 % after it.
   {
     std::vector<P::HistoryPoint> curve;
     const double                 E = 7e9, peak_strain = 0.05;
@@ -81,9 +95,17 @@ main(int argc, char **argv)
     check(pbx_tests::relative_error(figures.prepeak_slope, E) < 1e-12,
           "pre-peak slope exact on a linear rise",
           std::to_string(figures.prepeak_slope));
+    check(figures.peak_inside, "the stress falls after the peak: inside");
+    curve.resize(51); // the rising branch alone
+    check(!P::analyse_curve(curve).peak_inside,
+          "a curve that ends on its largest stress: peak not inside");
     // A curve with a single row in the window has no slope.
-    const P::CurveFigures short_curve =
-      P::analyse_curve({{0, 0, 0}, {1, 0.01, 1e6}, {2, 0.02, 0.5e6}});
+    std::vector<P::HistoryPoint> three(3);
+    three[1].strain                   = 0.01;
+    three[1].stress                   = 1e6;
+    three[2].strain                   = 0.02;
+    three[2].stress                   = 0.5e6;
+    const P::CurveFigures short_curve = P::analyse_curve(three);
     check(std::isnan(short_curve.prepeak_slope),
           "fewer than two rows in the window: no slope (NaN)");
     const P::CurveFigures empty = P::analyse_curve({});

@@ -101,6 +101,12 @@ namespace pbx
       void
       add_internal_forces(const Mesh::FlatMesh &mesh, double *f) const;
 
+      /** The integrals of the nominal stress components P_xx and P_yy over
+       * this process's cells, sum_c A_c P (N): divided by the area, the
+       * area averages. */
+      std::array<double, 2>
+      integrated_nominal_stress(const Mesh::FlatMesh &mesh) const;
+
       /** Stored energy of this process's cells (J/m). */
       double
       strain_energy(const Mesh::FlatMesh &mesh) const;

@@ -115,6 +115,9 @@ namespace pbx
       std::vector<unsigned int> fixed_dofs;
       /** Local indices of the y dofs moved by the impactor (top). */
       std::vector<unsigned int> top_dofs;
+      /** Local indices of the y dofs held by the anvil (bottom; a subset of
+       * fixed_dofs). */
+      std::vector<unsigned int> bottom_dofs;
 
       // ---- masses ----
       /**

@@ -5,9 +5,12 @@
 #include <pbx/postprocess/curve_analysis.h>
 #include <pbx/solver/energy_ledger.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace pbx
 {
@@ -82,6 +85,15 @@ namespace pbx
      * register themselves with PBX_REGISTER_POSTPROCESSOR at the bottom of
      * their .cc file. They have no parameters of their own.
      */
+    /**
+     * Write @p text to @p path atomically on process 0 (write_atomically());
+     * a failure there is thrown on every process (collective).
+     */
+    void
+    write_on_root(const MPI_Comm     comm,
+                  const std::string &path,
+                  const std::string &text);
+
     namespace PostprocessorFactory
     {
       using Declarer = std::function<void()>;

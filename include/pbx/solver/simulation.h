@@ -5,7 +5,6 @@
 #include <pbx/cohesive/cohesive_forces.h>
 #include <pbx/contact/contact_laws.h>
 #include <pbx/contact/contact_surfaces.h>
-#include <pbx/contact/flat_mesh_view.h>
 #include <pbx/heat/temperature_field.h>
 #include <pbx/material/bulk_forces.h>
 #include <pbx/material/bulk_law.h>
@@ -14,6 +13,7 @@
 #include <pbx/microstructure/microstructure.h>
 #include <pbx/postprocess/postprocessor.h>
 #include <pbx/solver/energy_ledger.h>
+#include <pbx/solver/history_point.h>
 #include <pbx/solver/loading.h>
 #include <pbx/solver/phase.h>
 #include <pbx/solver/stable_time_step.h>
@@ -27,18 +27,13 @@
 
 #include <array>
 #include <memory>
-#include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace pbx
 {
   namespace Solver
   {
-    /** One row of the stress-strain history. */
-    using HistoryPoint = Postprocess::HistoryPoint;
-
     /**
      * An impact simulation, a facade over its parts: the parameters, the
      * set-up of the mesh and its flat arrays (Mesh::FlatMesh), the models of
@@ -59,6 +54,11 @@ namespace pbx
                  const std::string        &input_text = "");
 
       ~Simulation();
+
+      // The time stepping and the models point into the members.
+      Simulation(const Simulation &) = delete;
+      Simulation &
+      operator=(const Simulation &) = delete;
 
       /**
        * Measure the microstructure on the mesh and write

@@ -36,7 +36,8 @@ namespace pbx
        * length @p dt in which the top moves from @p u_top_old to
        * @p u_top_new (m). With @p only, again after a correction that moved
        * those local dofs by at most @p reach (m). Returns the impactor's
-       * impulse on the specimen (N s/m) and adds to @p loss what the nodes
+       * impulse on the specimen (N s/m), adds the anvil's to
+       * @p anvil_impulse (N s/m, up positive) and to @p loss what the nodes
        * lose beyond the work of the plane (J/m).
        */
       double
@@ -47,21 +48,32 @@ namespace pbx
            const double                     u_top_old,
            const double                     u_top_new,
            double                          &loss,
+           double                          &anvil_impulse,
            const std::vector<unsigned int> *only  = nullptr,
            const double                     reach = 0);
 
-      /** Record the impactor's impulse @p impulse (N s/m) of step @p step
-       * of length @p dt (s), besides m a - f of its nodes. */
+      /** Record the impulses of the impactor @p impulse and of the anvil
+       * @p anvil_impulse (N s/m) of step @p step of length @p dt (s),
+       * besides m a - f of the nodes they hold. */
       void
-      record(const unsigned int step, const double impulse, const double dt)
+      record(const unsigned int step,
+             const double       impulse,
+             const double       anvil_impulse,
+             const double       dt)
       {
-        impulses[step % window] = {impulse, dt};
+        impulses[step % window]       = {impulse, dt};
+        anvil_impulses[step % window] = anvil_impulse;
       }
 
-      /** Add to @p force the mean force of the recorded impulses over the
-       * last steps (N/m): a single step's impulse over dt is not a force. */
+      /** Add to @p force the mean force of the recorded impulses of the
+       * impactor over the last steps (N/m): a single step's impulse over dt
+       * is not a force. */
       void
       add_mean_force(double &force) const;
+
+      /** The same for the anvil (N/m, up positive). */
+      double
+      anvil_mean_force() const;
 
     private:
       const Mesh::FlatMesh *mesh = nullptr;
@@ -77,6 +89,7 @@ namespace pbx
 
       static constexpr unsigned int                 window = 64;
       std::array<std::pair<double, double>, window> impulses;
+      std::array<double, window>                    anvil_impulses;
     };
   } // namespace Solver
 } // namespace pbx

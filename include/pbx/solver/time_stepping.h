@@ -43,12 +43,12 @@ namespace pbx
      * geometry. A triangle that the deformation squeezes to a sliver vibrates
      * faster: for a linear triangle the element eigenvalue scales with the
      * squared gradients of its shape functions, which in the current
-     * configuration are grad_x N_a = F^{-T} grad_X N_a. So every few steps
-     * the current bulk bound is taken as
+     * configuration are grad_x N_a = F^{-T} grad_X N_a. So every step the
+     * current bulk bound is taken as
      * @f[ \omega_b^2 = \max_c\ \omega_{c,0}^2\,
      *     \frac{\max_a |F_c^{-T}\nabla_X N_a|^2}{\max_a |\nabla_X N_a|^2}, @f]
-     * with omega_{c,0}^2 the reference element eigenvalue of cell c,
-     * evaluated every step with F, and the step is shortened to
+     * with omega_{c,0}^2 the reference element eigenvalue of cell c
+     * (evaluated with F in the cell loop), and the step is shortened to
      * safety x 2/sqrt(omega_b^2 + omega_coh^2) (the cohesive bound does not
      * change with the deformation). It grows back
      * to the initial step when the cells recover. Without this a binder cell
@@ -206,6 +206,11 @@ namespace pbx
 
       explicit TimeStepping(const MPI_Comm comm);
 
+      // Model and the step control point into the parts and the mesh.
+      TimeStepping(const TimeStepping &) = delete;
+      TimeStepping &
+      operator=(const TimeStepping &) = delete;
+
       /**
        * Vectors, support planes and step control for @p model, with the
        * step @p dt (s) that is the fraction @p safety of the @p reference
@@ -228,7 +233,7 @@ namespace pbx
       void
       make_one_step(const bool with_energy, const double stop_time);
 
-      /** Steps up to @p end_time, energies at the last two. */
+      /** Steps up to @p end_time, with_energy on the last two. */
       void
       advance_to(const double end_time);
 
@@ -281,6 +286,12 @@ namespace pbx
       double
       top_force() const;
 
+      /** The force of the bottom on the specimen, y (N/m, up positive, this
+       * process's share): the reactions -f of the held y dofs at the last
+       * force evaluation and the mean force of the anvil's impulses. */
+      double
+      bottom_force() const;
+
       const Statistics &
       statistics() const
       {
@@ -306,13 +317,14 @@ namespace pbx
 
       /** Apply the contact corrections of the predicted motion of a step of
        * length @p dt in which the top moves from @p u_top_old to
-       * @p u_top_new; adds the impactor's impulse they cause to @p impulse
-       * (N s/m). */
+       * @p u_top_new; adds the impulses they cause of the impactor to
+       * @p impulse and of the anvil to @p anvil_impulse (N s/m). */
       void
       correct_contact(const double dt,
                       const double u_top_old,
                       const double u_top_new,
-                      double      &impulse);
+                      double      &impulse,
+                      double      &anvil_impulse);
 
       MPI_Comm comm;
       Model    model;
@@ -327,8 +339,9 @@ namespace pbx
       Vector          contact_scratch; // with contact
       StepSizeControl step_control;
       SupportPlanes   supports;
-      /** Top dof -> index into top_dofs (with contact). */
-      std::unordered_map<unsigned int, unsigned int> top_slot;
+      /** Top and bottom y dofs -> index into top_dofs and bottom_dofs
+       * (with contact). */
+      std::unordered_map<unsigned int, unsigned int> top_slot, bottom_slot;
       std::vector<double> top_reaction;  // per top dof, at the last step
       std::vector<double> top_increment; // per top dof, scratch
       /** Whether any process has contact to correct (set each step). */
