@@ -4,7 +4,8 @@
 Usage: plot_binder_calibration.py RESULT_DIR [RESULT_DIR ...] [-o FILE]
 
 Each RESULT_DIR is a run's results folder holding stress_strain.csv
-(columns time,strain,stress; SI units, compression positive). The curves are
+(columns time,strain,stress,...; SI units, compression positive; stress is
+the area average of the nominal stress). The curves are
 drawn as nominal stress (MPa) against nominal strain (%), labelled with the
 folder name, together with the only binder loading number the paper prints
 (Table 1: 0.77 MPa at 10 % strain, 296 K, 2200 1/s; see doc/viscoelastic.md).

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <iostream>
 #include <sstream>
+#include <sys/resource.h>
 
 namespace pbx
 {
@@ -52,7 +53,15 @@ namespace pbx
             dealii::ArrayView<unsigned int>(contact_counts));
           const double max_penetration = simulation.max_contact_penetration();
           const Solver::Energies e     = simulation.energies();
-          std::ostringstream     heat_summary;
+          // peak resident memory of each process (getrusage: kB on Linux)
+          rusage usage;
+          getrusage(RUSAGE_SELF, &usage);
+          const double memory_mb = usage.ru_maxrss / 1024.;
+          const double memory_total =
+            dealii::Utilities::MPI::sum(memory_mb, comm);
+          const double memory_largest =
+            dealii::Utilities::MPI::max(memory_mb, comm);
+          std::ostringstream heat_summary;
           if (const auto *heat = simulation.get_heat())
             heat->write_summary(heat_summary);
           else
@@ -104,7 +113,9 @@ namespace pbx
             << 1e9 * stats.face_seconds / n_steps / std::max(1u, mesh.n_faces)
             << "\n"
             << "contact_ms_per_step: " << 1e3 * stats.contact_seconds / n_steps
-            << "\n";
+            << "\n"
+            << "memory_mb: " << memory_total << "\n"
+            << "memory_mb_largest_process: " << memory_largest << "\n";
           write_on_root(comm,
                         simulation.get_output_directory() + "/summary.txt",
                         s.str());

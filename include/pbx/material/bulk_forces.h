@@ -137,6 +137,14 @@ namespace pbx
                  (Pc[0] * Fc[2] + Pc[1] * Fc[3]) / J}};
       }
 
+      /** Number of history values held for this process's cells (0 with
+       * elastic laws only). */
+      std::size_t
+      n_history_values() const
+      {
+        return history.size();
+      }
+
       /** Viscous dissipation per unit volume of every cell so far (J/m^3). */
       const std::vector<double> &
       cumulative_dissipation() const
