@@ -161,12 +161,30 @@ namespace pbx
 
   namespace
   {
-    /** Every "set" line of parameter text as (path "A/B/Entry", line). */
-    std::vector<std::pair<std::string, unsigned int>>
-    settings_of(const std::string &text)
+    /** A "set" line: the entry's path "A/B/Entry", the file and the line.
+     */
+    struct Setting
     {
-      std::vector<std::pair<std::string, unsigned int>> result;
-      std::vector<std::string>                          sections;
+      std::string  path;
+      std::string  file;
+      unsigned int line;
+    };
+
+    /**
+     * Append every "set" line of parameter text @p text (of file @p file)
+     * to @p settings, inside the subsections @p sections, following its
+     * `include` lines as the parser does (the included file's entries at
+     * the point of the include; files that cannot be read, and chains
+     * deeper than maximum_include_depth, are left out: reading the file
+     * has refused those already).
+     */
+    void
+    collect_settings(const std::string       &text,
+                     const std::string       &file,
+                     std::vector<std::string> sections,
+                     const unsigned int       depth,
+                     std::vector<Setting>    &settings)
+    {
       for_each_line(text,
                     [&](const unsigned int number, const std::string &line) {
                       if (starts_with_word(line, "subsection"))
@@ -179,16 +197,40 @@ namespace pbx
                           std::string path;
                           for (const std::string &section : sections)
                             path += section + "/";
-                          result.emplace_back(
-                            path + collapse_white_space(
-                                     line.substr(4,
-                                                 equal == std::string::npos ?
-                                                   std::string::npos :
-                                                   equal - 4)),
-                            number);
+                          settings.push_back(
+                            {path + collapse_white_space(
+                                      line.substr(4,
+                                                  equal == std::string::npos ?
+                                                    std::string::npos :
+                                                    equal - 4)),
+                             file,
+                             number});
+                        }
+                      else if (starts_with_word(line, "include") &&
+                               depth + 1 < maximum_include_depth)
+                        {
+                          const std::string name = line.substr(8);
+                          std::ifstream     in(name);
+                          if (!in)
+                            return;
+                          std::ostringstream included;
+                          included << in.rdbuf();
+                          collect_settings(included.str(),
+                                           name,
+                                           sections,
+                                           depth + 1,
+                                           settings);
                         }
                     });
-      return result;
+    }
+
+    /** Every "set" line of parameter text, includes followed. */
+    std::vector<Setting>
+    settings_of(const std::string &text, const std::string &file = "")
+    {
+      std::vector<Setting> settings;
+      collect_settings(text, file, {}, 0, settings);
+      return settings;
     }
   } // namespace
 
@@ -203,14 +245,14 @@ namespace pbx
     // start at the same place).
     std::string named;
     std::size_t first = std::string::npos;
-    for (const auto &[path, line] : settings_of(declared))
+    for (const Setting &setting : settings_of(declared))
       {
-        (void)line;
-        const auto        slash = path.rfind('/');
-        const std::string colon_form =
+        const std::string &path  = setting.path;
+        const auto         slash = path.rfind('/');
+        const std::string  colon_form =
           slash == std::string::npos ?
-            path :
-            path.substr(0, slash) + ": " + path.substr(slash + 1);
+             path :
+             path.substr(0, slash) + ": " + path.substr(slash + 1);
         const std::size_t at = std::min(flat.find(path), flat.find(colon_form));
         if (at != std::string::npos &&
             (at < first || (at == first && path.size() > named.size())))
@@ -221,10 +263,16 @@ namespace pbx
       }
     if (named.empty())
       return "";
-    for (const auto &[path, line] : settings_of(text))
-      if (path == named)
-        return "(" + named + " is set on line " + std::to_string(line) +
-               " of " + file + ".)";
+    // The last line that sets it is the one that holds (in the file or in
+    // one it includes).
+    const std::vector<Setting> settings = settings_of(text, file);
+    const Setting             *last     = nullptr;
+    for (const Setting &setting : settings)
+      if (setting.path == named)
+        last = &setting;
+    if (last != nullptr)
+      return "(" + named + " is set on line " + std::to_string(last->line) +
+             " of " + last->file + ".)";
     return "(" + file + " does not set " + named + ": its default applies.)";
   }
 

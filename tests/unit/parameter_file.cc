@@ -149,6 +149,26 @@ main(int argc, char **argv)
                          "s.prm") ==
             "(s.prm does not set Time/Time step: its default applies.)",
           "of two entries the first named; an entry left at its default");
+    // An entry set in an included file, inside a subsection of the
+    // including one, and set again later in the including file.
+    std::ofstream("where_included.prm") << "# time\nset Time step = 1e-15\n";
+    const std::string including = "subsection Time\n"
+                                  " include where_included.prm\n"
+                                  "end\n"
+                                  "set Dimension = 2\n";
+    check(pbx::where_set("Time/Time step = 1e-15 s: too small",
+                         declared,
+                         including,
+                         "s.prm") ==
+            "(Time/Time step is set on line 2 of where_included.prm.)",
+          "an entry set in an included file: that file and line");
+    check(pbx::where_set("Time/Time step = 1e-15 s: too small",
+                         declared,
+                         including +
+                           "subsection Time\n set Time step = 2e-15\nend\n",
+                         "s.prm") ==
+            "(Time/Time step is set on line 6 of s.prm.)",
+          "set again after the include: the line that holds");
     check(pbx::where_set("The mesh is too coarse.", declared, text, "s.prm")
             .empty(),
           "a message that names no entry: nothing");

@@ -51,9 +51,10 @@ namespace pbx
    * names an entry of @p declared (parameter text as
    * ParameterHandler::print_parameters() writes it, ShortText) as
    * "Section/Entry" or "Section: Entry", the line of @p file (its text
-   * @p text) that sets it, as "(Time/Time step is set on line 3 of
-   * scene.prm.)", or that the file does not set it; "" if the message names
-   * no entry. Of several, the one named first.
+   * @p text), or of a file it includes, that sets it (the last one, which
+   * holds), as "(Time/Time step is set on line 3 of scene.prm.)", or that
+   * the files do not set it; "" if the message names no entry. Of several
+   * entries, the one named first.
    */
   std::string
   where_set(const std::string &message,
