@@ -1,5 +1,6 @@
-// The fields: solution_NNNN.pvtu (with one .vtu per process) and
-// solution.pvd, every Output/Field interval.
+// The fields, every Output/Field interval: solution_NNNN.pvtu (with one .vtu
+// per process) and solution.pvd, or with Output/Format = hdf5 one
+// solution_NNNN.h5 for all processes and solution.xdmf.
 
 #include <pbx/postprocess/postprocessor.h>
 #include <pbx/solver/simulation.h>
@@ -21,6 +22,26 @@ namespace pbx
       class Fields : public Postprocessor
       {
       public:
+        static void
+        declare_parameters(dealii::ParameterHandler &prm)
+        {
+          prm.declare_entry(
+            "Format",
+            "vtu",
+            dealii::Patterns::Selection("vtu|hdf5"),
+            "Format of the field output. vtu: one .vtu file per process "
+            "and output, a .pvtu record and solution.pvd; hdf5: one "
+            "solution_NNNN.h5 file per output for all processes (written "
+            "in parallel) and solution.xdmf, which ParaView opens (for "
+            "large runs). The cracks are VTU either way.");
+        }
+
+        void
+        parse_parameters(dealii::ParameterHandler &prm) override
+        {
+          hdf5 = prm.get("Format") == "hdf5";
+        }
+
         void
         fields(const Solver::Simulation &simulation,
                const unsigned int        cycle) override
@@ -86,15 +107,36 @@ namespace pbx
           data_out.add_data_vector(damage, "damage");
           data_out.add_data_vector(viscous, "viscous_dissipation_density");
           data_out.build_patches();
+          const MPI_Comm     comm   = simulation.get_mpi_communicator();
+          const std::string &folder = simulation.get_output_directory();
+          if (hdf5)
+            {
+              // DG: the duplicate vertices must stay, or the jumps at the
+              // cracks are merged away.
+              dealii::DataOutBase::DataOutFilter filter(
+                dealii::DataOutBase::DataOutFilterFlags(false, true));
+              data_out.write_filtered_data(filter);
+              const std::string name =
+                "solution_" + dealii::Utilities::int_to_string(cycle, 4) +
+                ".h5";
+              data_out.write_hdf5_parallel(filter, folder + "/" + name, comm);
+              xdmf_entries.push_back(
+                data_out.create_xdmf_entry(filter,
+                                           name,
+                                           simulation.time(),
+                                           comm));
+              data_out.write_xdmf_file(xdmf_entries,
+                                       folder + "/solution.xdmf",
+                                       comm);
+              return;
+            }
           const dealii::DataOutBase::VtkFlags flags(
             simulation.time(),
             cycle,
             true,
             dealii::DataOutBase::VtkFlags::best_speed);
           data_out.set_flags(flags);
-          const MPI_Comm     comm   = simulation.get_mpi_communicator();
-          const std::string &folder = simulation.get_output_directory();
-          const std::string  name =
+          const std::string name =
             data_out.write_vtu_with_pvtu_record(folder + "/",
                                                 "solution",
                                                 cycle,
@@ -108,7 +150,9 @@ namespace pbx
         }
 
       private:
+        bool                                        hdf5 = false;
         std::vector<std::pair<double, std::string>> records;
+        std::vector<dealii::XDMFEntry>              xdmf_entries;
       };
     } // namespace
 

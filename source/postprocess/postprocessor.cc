@@ -38,8 +38,15 @@ namespace pbx
         return r;
       }
 
+      void
+      declare_parameters(dealii::ParameterHandler &prm)
+      {
+        for (const auto &[name, entry] : registry().entries())
+          entry.declarer(prm);
+      }
+
       std::vector<std::unique_ptr<Postprocessor>>
-      create(const std::string &selection)
+      create(const std::string &selection, dealii::ParameterHandler &prm)
       {
         const auto names = dealii::Utilities::split_string_list(selection, ',');
         for (const auto &name : names)
@@ -47,7 +54,7 @@ namespace pbx
         std::vector<std::unique_ptr<Postprocessor>> result;
         for (const auto &[name, entry] : registry().entries())
           if (std::find(names.begin(), names.end(), name) != names.end())
-            result.push_back(entry.creator());
+            result.push_back(entry.creator(prm));
         return result;
       }
     } // namespace PostprocessorFactory

@@ -134,6 +134,7 @@ namespace pbx
         dealii::Patterns::MultipleSelection(postprocessors.names()),
         "What the run writes, a comma-separated list (default: all). " +
           postprocessors.descriptions());
+      Postprocess::PostprocessorFactory::declare_parameters(prm);
       prm.leave_subsection();
     }
 
@@ -203,6 +204,8 @@ namespace pbx
       field_interval      = prm.get_double("Field interval");
       test_mode           = prm.get_bool("Test mode");
       postprocessor_names = prm.get("Postprocessors");
+      postprocessors =
+        Postprocess::PostprocessorFactory::create(postprocessor_names, prm);
       prm.leave_subsection();
       if (postprocessor_names.empty())
         pcout << "Warning: Output/Postprocessors is empty: the run writes no "

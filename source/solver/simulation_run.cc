@@ -283,8 +283,6 @@ namespace pbx
                   dealii::ExcMessage("Output/Directory = " + output_directory +
                                      ": " + problem));
       write_microstructure();
-      postprocessors =
-        Postprocess::PostprocessorFactory::create(postprocessor_names);
       for (const auto &p : postprocessors)
         p->initialize(*this);
 

@@ -6,6 +6,7 @@
 #include <pbx/solver/energy_ledger.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 
 #include <functional>
 #include <memory>
@@ -44,12 +45,30 @@ namespace pbx
      * exists), at each history row (every Output/History interval), at each
      * field output (every Output/Field interval, and at the first and last
      * step), and when the run ends. A postprocessor reads the simulation
-     * through its const accessors.
+     * through its const accessors. Its parameters, if any, are entries of
+     * the subsection "Output", declared by a static
+     * declare_parameters(ParameterHandler &) of its class and read by
+     * parse_parameters() when it is created.
      */
     class Postprocessor
     {
     public:
       virtual ~Postprocessor() = default;
+
+      /** Declare the postprocessor's entries (inside "Output"); none here.
+       */
+      static void
+      declare_parameters(dealii::ParameterHandler &prm)
+      {
+        (void)prm;
+      }
+
+      /** Read them (inside "Output"). */
+      virtual void
+      parse_parameters(dealii::ParameterHandler &prm)
+      {
+        (void)prm;
+      }
 
       virtual void
       initialize(const Solver::Simulation &simulation)
@@ -81,11 +100,6 @@ namespace pbx
     };
 
     /**
-     * Registry of postprocessors by name, with a description each; they
-     * register themselves with PBX_REGISTER_POSTPROCESSOR at the bottom of
-     * their .cc file. They have no parameters of their own.
-     */
-    /**
      * Write @p text to @p path atomically on process 0 (write_atomically());
      * a failure there is thrown on every process (collective).
      */
@@ -94,36 +108,56 @@ namespace pbx
                   const std::string &path,
                   const std::string &text);
 
+    /**
+     * Registry of postprocessors by name, with a description each; they
+     * register themselves with PBX_REGISTER_POSTPROCESSOR at the bottom of
+     * their .cc file.
+     */
     namespace PostprocessorFactory
     {
-      using Declarer = std::function<void()>;
-      using Creator  = std::function<std::unique_ptr<Postprocessor>()>;
+      /** Declares the postprocessor's entries (inside "Output"). */
+      using Declarer = std::function<void(dealii::ParameterHandler &)>;
+      /** Creates it from the parsed entries (inside "Output"). */
+      using Creator = std::function<std::unique_ptr<Postprocessor>(
+        dealii::ParameterHandler &)>;
 
       Registry<Declarer, Creator> &
       registry();
 
+      /** Declare the entries of every registered postprocessor (inside
+       * "Output"). */
+      void
+      declare_parameters(dealii::ParameterHandler &prm);
+
       /** The postprocessors named in @p selection (a comma-separated list,
        * as Patterns::MultipleSelection gives it), in the order of their
-       * names. */
+       * names, from the entries of "Output" (the current subsection). */
       std::vector<std::unique_ptr<Postprocessor>>
-      create(const std::string &selection);
+      create(const std::string &selection, dealii::ParameterHandler &prm);
     } // namespace PostprocessorFactory
   }   // namespace Postprocess
 } // namespace pbx
 
-/** Register a postprocessor class (default-constructible) under @p name. */
-#define PBX_REGISTER_POSTPROCESSOR(classname, name, description)   \
-  namespace                                                        \
-  {                                                                \
-    const bool pbx_postprocessor_registered_##classname =          \
-      pbx::Postprocess::PostprocessorFactory::registry().add(      \
-        name,                                                      \
-        description,                                               \
-        [] {},                                                     \
-        [] {                                                       \
-          return std::unique_ptr<pbx::Postprocess::Postprocessor>( \
-            new classname());                                      \
-        });                                                        \
+/**
+ * Register a postprocessor class (default-constructible, with a static
+ * declare_parameters(ParameterHandler &)) under @p name.
+ */
+#define PBX_REGISTER_POSTPROCESSOR(classname, name, description)               \
+  namespace                                                                    \
+  {                                                                            \
+    const bool pbx_postprocessor_registered_##classname =                      \
+      pbx::Postprocess::PostprocessorFactory::registry().add(                  \
+        name,                                                                  \
+        description,                                                           \
+        [](dealii::ParameterHandler &prm) {                                    \
+          classname::declare_parameters(prm);                                  \
+        },                                                                     \
+        [](dealii::ParameterHandler &prm) {                                    \
+          auto p =                                                             \
+            std::unique_ptr<pbx::Postprocess::Postprocessor>(new classname()); \
+          p->parse_parameters(prm);                                            \
+          return p;                                                            \
+        });                                                                    \
   }
 
 #endif
