@@ -206,7 +206,8 @@ namespace pbx
                              file,
                              number});
                         }
-                      else if (starts_with_word(line, "include") &&
+                      else if ((starts_with_word(line, "include") ||
+                                starts_with_word(line, "INCLUDE")) &&
                                depth + 1 < maximum_include_depth)
                         {
                           const std::string name = line.substr(8);

@@ -40,6 +40,12 @@ namespace pbx
         parse_parameters(dealii::ParameterHandler &prm) override
         {
           hdf5 = prm.get("Format") == "hdf5";
+#ifndef DEAL_II_WITH_HDF5
+          AssertThrow(!hdf5,
+                      dealii::ExcMessage(
+                        "Output/Format = hdf5: this deal.II is built "
+                        "without HDF5; use vtu."));
+#endif
         }
 
         void
@@ -125,9 +131,20 @@ namespace pbx
                                            name,
                                            simulation.time(),
                                            comm));
-              data_out.write_xdmf_file(xdmf_entries,
-                                       folder + "/solution.xdmf",
-                                       comm);
+              // The XDMF record (as DataOut::write_xdmf_file() writes it),
+              // written whole and renamed, a failure thrown everywhere.
+              std::ostringstream xdmf;
+              xdmf << "<?xml version=\"1.0\" ?>\n"
+                   << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+                   << "<Xdmf Version=\"2.0\">\n  <Domain>\n"
+                   << "    <Grid Name=\"CellTime\" GridType=\"Collection\" "
+                      "CollectionType=\"Temporal\">\n";
+              for (const auto &entry : xdmf_entries)
+                xdmf << entry.get_xdmf_content(
+                  3,
+                  dealii::ReferenceCells::Triangle);
+              xdmf << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+              write_on_root(comm, folder + "/solution.xdmf", xdmf.str());
               return;
             }
           const dealii::DataOutBase::VtkFlags flags(
@@ -159,8 +176,8 @@ namespace pbx
     PBX_REGISTER_POSTPROCESSOR(
       Fields,
       "fields",
-      "solution_NNNN.pvtu and solution.pvd for ParaView, every Output/Field "
-      "interval: displacement, velocity, phase, temperature, Cauchy stress "
+      "the fields for ParaView, every Output/Field interval (solution.pvd, or "
+      "solution.xdmf with Output/Format = hdf5): displacement, velocity, phase, temperature, Cauchy stress "
       "(xx, yy, xy, von Mises), cohesive damage and viscous dissipation")
   } // namespace Postprocess
 } // namespace pbx

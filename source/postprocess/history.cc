@@ -8,6 +8,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -90,11 +91,23 @@ namespace pbx
             return;
           const auto &history = simulation.get_history();
           std::cout << "stress-strain (every 5th row): time/us, strain/%, "
-                       "stress/MPa\n";
+                       "stress, top and bottom reactions, lateral stress/MPa\n";
           for (std::size_t i = 0; i < history.size(); i += 5)
-            std::cout << "  " << rounded(history[i].time * 1e6, 6) << " "
-                      << rounded(history[i].strain * 100, 6) + 0. << " "
-                      << rounded(history[i].stress * 1e-6, 6) + 0. << "\n";
+            {
+              const HistoryPoint &p = history[i];
+              std::cout << "  " << rounded(p.time * 1e6, 6) << " "
+                        << rounded(p.strain * 100, 6) + 0.;
+              for (const double s : {p.stress,
+                                     p.top_reaction,
+                                     p.bottom_reaction,
+                                     p.lateral_stress})
+                // below 1 kPa: 0 (the bottom before the wave arrives
+                // holds round-off)
+                std::cout << " "
+                          << (std::abs(s) < 1e3 ? 0. :
+                                                  rounded(s * 1e-6, 6) + 0.);
+              std::cout << "\n";
+            }
           std::cout << "energies at t = " << rounded(simulation.time() * 1e6, 6)
                     << " us (J/m): external " << rounded(e.external_work, 5)
                     << ", kinetic " << rounded(e.kinetic, 5) << ", strain "
@@ -112,7 +125,8 @@ namespace pbx
     PBX_REGISTER_POSTPROCESSOR(
       History,
       "history",
-      "stress_strain.csv (time, nominal strain, nominal stress) and energy.csv "
+      "stress_strain.csv (time, nominal strain, the specimen's stress, top and "
+      "bottom reactions, lateral stress) and energy.csv "
       "(every term of the energy ledger and its residual), a row every "
       "Output/History interval")
   } // namespace Postprocess

@@ -333,7 +333,7 @@ namespace pbx
           v[i]            = v_top;
         }
       // The impulses of the impactor (at its nodes through contact, on
-      // other nodes at its face) do the work J v_top; for the nominal stress
+      // other nodes at its face) do the work J v_top; for the top reaction
       // they are averaged over the last steps, since a single step's
       // impulse over dt is not a force.
       const double v_plane = (u_top - u_top_old) / dt;

@@ -29,7 +29,7 @@ main(int argc, char **argv)
   using pbx_tests::check;
   const MPI_Comm     comm  = MPI_COMM_WORLD;
   const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-  const auto rank_0_prints = [&] {
+  const auto         rank_0_prints = [&] {
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
       std::cout.setstate(std::ios::failbit);
   };
@@ -86,10 +86,11 @@ main(int argc, char **argv)
           check(xdmf.find("solution_0002.h5:/nodes") != std::string::npos &&
                   xdmf.find("TopologyType=\"Triangle\" "
                             "NumberOfElements=\"400\"") != std::string::npos &&
+                  xdmf.find("Dimensions=\"1200 2\"") != std::string::npos &&
                   xdmf.find("Name=\"von_mises\"") != std::string::npos &&
                   xdmf.find("Name=\"displacement\"") != std::string::npos,
                 "hdf5: solution.xdmf names the files, the 400 triangles "
-                "and the fields");
+                "with their own 1200 vertices (DG) and the fields");
           check(exists("cracks.pvd"), "hdf5: the cracks stay VTU");
         }
     }

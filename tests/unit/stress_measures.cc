@@ -29,6 +29,7 @@ namespace
            " set Element size = 30e-6\nend\n"
            "subsection Microstructure\n set Type = uniform\nend\n"
            "subsection Heat\n set Mode = off\nend\n"
+           "subsection Output\n set Test mode = true\nend\n"
            "subsection Loading\n set Impact velocity = " +
            velocity + "\n set Ramp time = " + ramp + "\nend\n";
   }

@@ -17,7 +17,8 @@ namespace pbx
      * them is stopped there by an impulse on its y component (the hold rule
      * of contact: g^{n+1} >= min(0, g^n)). The impactor's share is part of
      * its reaction and work: its impulses over the last steps give a mean
-     * force, part of the nominal stress.
+     * force, part of the top reaction; the anvil's, of the bottom
+     * reaction.
      */
     class SupportPlanes
     {

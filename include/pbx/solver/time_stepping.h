@@ -183,7 +183,7 @@ namespace pbx
      *
      * then the thermal step (operator splitting) and the step length for the
      * deformation (StepSizeControl). The reaction r = m a_prescribed - f on
-     * the loaded dofs gives the nominal stress and, integrated with the
+     * the loaded dofs gives the top reaction and, integrated with the
      * trapezoidal rule over the displacement increments, the external work
      * (the loading is displacement-controlled).
      */
