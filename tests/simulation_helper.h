@@ -50,6 +50,19 @@ namespace pbx_tests
            " end\nend\n";
   }
 
+  /** Parameter text of a small all-grain block, 0.3 mm on the 30 um mesh
+   * (400 triangles), run to @p end_time (s): for tests of what a run
+   * writes. */
+  inline std::string
+  small_block(const std::string &end_time)
+  {
+    return "subsection Geometry\n set Side length = 0.3e-3\n"
+           " set Element size = 30e-6\nend\n"
+           "subsection Microstructure\n set Type = uniform\nend\n"
+           "subsection Time\n set End time = " +
+           end_time + "\nend\n";
+  }
+
   /** Contact on, with friction coefficient @p mu on all interface types. */
   inline std::string
   contact_with_friction(const std::string &mu)

@@ -45,12 +45,9 @@ main(int argc, char **argv)
         std::ostringstream quiet; // the run's own output is not compared
         auto *const        console = std::cout.rdbuf(quiet.rdbuf());
         pbx_tests::SimulationFromText s(
-          "subsection Geometry\n set Side length = 0.3e-3\n"
-          " set Element size = 30e-6\nend\n"
-          "subsection Microstructure\n set Type = uniform\nend\n"
-          "subsection Time\n set End time = 1e-7\nend\n"
-          "subsection Output\n set Directory = " +
-          folder + "\n set Format = " + format +
+          pbx_tests::small_block("1e-7") +
+          "subsection Output\n set Directory = " + folder +
+          "\n set Format = " + format +
           "\n set Field interval = 5e-8\n set Test mode = true\nend\n");
         s->run();
         std::cout.rdbuf(console); // (clears the stream's state)

@@ -22,11 +22,7 @@ namespace
   {
     std::filesystem::remove_all(folder);
     pbx_tests::SimulationFromText s(
-      "subsection Geometry\n set Side length = 0.3e-3\n"
-      " set Element size = 30e-6\nend\n"
-      "subsection Microstructure\n set Type = uniform\nend\n"
-      "subsection Time\n set End time = 1e-7\nend\n"
-      "subsection Output\n set Directory = " +
+      pbx_tests::small_block("1e-7") + "subsection Output\n set Directory = " +
       folder + "\n set Postprocessors = " + selection +
       "\n set Test mode = true\nend\n");
     std::ostringstream quiet;
