@@ -199,11 +199,11 @@ namespace pbx
                   dealii::ExcMessage("Time/End time must be positive (s)."));
 
       prm.enter_subsection("Output");
-      output_directory    = prm.get("Directory");
-      history_interval    = prm.get_double("History interval");
-      field_interval      = prm.get_double("Field interval");
-      test_mode           = prm.get_bool("Test mode");
-      postprocessor_names = prm.get("Postprocessors");
+      output_directory = prm.get("Directory");
+      history_interval = prm.get_double("History interval");
+      field_interval   = prm.get_double("Field interval");
+      test_mode        = prm.get_bool("Test mode");
+      const std::string postprocessor_names = prm.get("Postprocessors");
       postprocessors =
         Postprocess::PostprocessorFactory::create(postprocessor_names, prm);
       prm.leave_subsection();

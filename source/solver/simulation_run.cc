@@ -34,19 +34,6 @@ namespace pbx
         interrupt_requested = signal;
       }
 
-      /** Element-wise sum of a vector over all processes. */
-      std::vector<unsigned int>
-      sum_over_processes(std::vector<unsigned int> v, const MPI_Comm comm)
-      {
-        MPI_Allreduce(MPI_IN_PLACE,
-                      v.data(),
-                      v.size(),
-                      MPI_UNSIGNED,
-                      MPI_SUM,
-                      comm);
-        return v;
-      }
-
     } // namespace
 
 
@@ -99,10 +86,13 @@ namespace pbx
     std::array<unsigned int, 3>
     Simulation::failed_faces() const
     {
-      const auto                counts = cohesive_forces.count_failed(mesh);
-      std::vector<unsigned int> local(counts.begin(), counts.end());
-      const auto                global = sum_over_processes(local, comm);
-      return {{global[0], global[1], global[2]}};
+      const std::array<unsigned int, 3> local =
+        cohesive_forces.count_failed(mesh);
+      std::array<unsigned int, 3> global;
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const unsigned int>(local),
+                                  comm,
+                                  dealii::ArrayView<unsigned int>(global));
+      return global;
     }
 
     double
@@ -132,10 +122,13 @@ namespace pbx
         dealii::Utilities::MPI::sum(mesh.n_faces, comm);
       const unsigned int n_periodic =
         dealii::Utilities::MPI::sum(mesh.n_periodic_faces, comm);
-      std::vector<unsigned int> type_count_local(3, 0);
+      std::array<unsigned int, 3> type_count_local = {{0, 0, 0}}, type_count;
       for (const unsigned char t : mesh.face_type)
         ++type_count_local[t];
-      const auto type_count = sum_over_processes(type_count_local, comm);
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const unsigned int>(
+                                    type_count_local),
+                                  comm,
+                                  dealii::ArrayView<unsigned int>(type_count));
 
       pcout << "pbx-cfem: " << microstructure->description() << ", "
             << (loading.confined ? "confined" : "unconfined")

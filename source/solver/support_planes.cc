@@ -103,29 +103,32 @@ namespace pbx
       return impulse_top;
     }
 
+    std::array<double, 3>
+    SupportPlanes::window_sums() const
+    {
+      std::array<double, 3> sums = {{0, 0, 0}}; // impactor, anvil, time
+      for (unsigned int k = 0; k < window; ++k)
+        {
+          sums[0] += impulses[k].first;
+          sums[1] += anvil_impulses[k];
+          sums[2] += impulses[k].second;
+        }
+      return sums;
+    }
+
     void
     SupportPlanes::add_mean_force(double &force) const
     {
-      double impulse = 0, duration = 0;
-      for (const auto &[j, dt_j] : impulses)
-        {
-          impulse += j;
-          duration += dt_j;
-        }
-      if (duration > 0)
-        force += impulse / duration;
+      const auto sums = window_sums();
+      if (sums[2] > 0)
+        force += sums[0] / sums[2];
     }
 
     double
     SupportPlanes::anvil_mean_force() const
     {
-      double impulse = 0, duration = 0;
-      for (unsigned int k = 0; k < window; ++k)
-        {
-          impulse += anvil_impulses[k];
-          duration += impulses[k].second;
-        }
-      return duration > 0 ? impulse / duration : 0.;
+      const auto sums = window_sums();
+      return sums[2] > 0 ? sums[1] / sums[2] : 0.;
     }
   } // namespace Solver
 } // namespace pbx

@@ -294,7 +294,6 @@ namespace pbx
       double                                          history_interval;
       double                                          field_interval;
       bool                                            test_mode;
-      std::string                                     postprocessor_names;
 
       // deal.II objects (set-up and output only)
       dealii::parallel::fullydistributed::Triangulation<2> tria;

@@ -77,6 +77,11 @@ namespace pbx
       anvil_mean_force() const;
 
     private:
+      /** The sums over the window of the impactor's and the anvil's
+       * impulses and of the steps' lengths. */
+      std::array<double, 3>
+      window_sums() const;
+
       const Mesh::FlatMesh *mesh = nullptr;
       double                L    = 0;
       double                band = 0;
