@@ -14,6 +14,7 @@ project(pbx-cfem CXX)
 # The core library: every model, the mesh, the solver and the output.
 # Shared, because models register themselves in static initializers.
 set(PBX_SOURCES
+  source/base/checkpoint.cc
   source/base/parameter_file.cc
   source/cohesive/bilinear_law.cc
   source/cohesive/cohesive_forces.cc

@@ -6,6 +6,8 @@
 //   pbx-cfem --microstructure FILE.prm
 //                                  write the microstructure (statistics,
 //                                  phase map) and exit
+//   pbx-cfem --resume FOLDER       go on with the run whose checkpoint is
+//                                  in FOLDER
 //   pbx-cfem --print-parameters    print every parameter with its doc
 
 #include <pbx/base/parameter_file.h>
@@ -27,6 +29,7 @@ namespace
     std::cerr << "Usage: pbx-cfem FILE.prm\n"
               << "       pbx-cfem --validate FILE.prm\n"
               << "       pbx-cfem --microstructure FILE.prm\n"
+              << "       pbx-cfem --resume FOLDER\n"
               << "       pbx-cfem --print-parameters\n";
   }
 
@@ -68,6 +71,31 @@ main(int argc, char **argv)
       const bool validate = args.size() == 2 && args[0] == "--validate";
       const bool microstructure_only =
         args.size() == 2 && args[0] == "--microstructure";
+      const bool resume = args.size() == 2 && args[0] == "--resume";
+      if (resume)
+        {
+          // The scene is the checkpoint's own, in the folder it is in now.
+          std::string folder = args[1];
+          while (folder.size() > 1 && folder.back() == '/')
+            folder.pop_back();
+          file  = folder + "/checkpoint.h5";
+          stage = "reading the checkpoint " + file;
+          const pbx::Checkpoint::Info info =
+            pbx::Checkpoint::read_info(file, MPI_COMM_WORLD);
+          std::istringstream input(info.parameters);
+          prm.parse_input(input, file);
+          prm.enter_subsection("Output");
+          prm.set("Directory", folder);
+          prm.leave_subsection();
+          stage = "setting up the run of " + file;
+          pbx::Solver::Simulation simulation(prm, MPI_COMM_WORLD);
+          simulation.setup();
+          stage = "resuming " + file;
+          simulation.resume();
+          return simulation.stop_signal() != 0 ?
+                   128 + simulation.stop_signal() :
+                   0;
+        }
       if (!validate && !microstructure_only &&
           (args.size() != 1 || args[0].rfind("--", 0) == 0))
         {

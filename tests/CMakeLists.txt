@@ -17,3 +17,9 @@ foreach(_scene ${_scenes})
   add_test(NAME prm/validate/${_scene}
     COMMAND pbx-cfem --validate ${CMAKE_SOURCE_DIR}/prm/${_scene})
 endforeach()
+
+# A run killed with SIGKILL resumes from its checkpoint, identical to an
+# uninterrupted one.
+add_test(NAME app/checkpoint_kill
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_kill.sh
+          $<TARGET_FILE:pbx-cfem> ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_kill)

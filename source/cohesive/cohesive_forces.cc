@@ -104,5 +104,19 @@ namespace pbx
           ++n[mesh.face_type[k]];
       return n;
     }
+
+    void
+    CohesiveForces::save(Checkpoint::Writer &writer) const
+    {
+      writer.put(lambda_max);
+      writer.put(failures);
+    }
+
+    void
+    CohesiveForces::load(Checkpoint::Reader &reader)
+    {
+      reader.get_same_size(lambda_max);
+      reader.get(failures);
+    }
   } // namespace Cohesive
 } // namespace pbx

@@ -30,10 +30,43 @@ namespace pbx
       using SlaveValue   = std::pair<Point, unsigned int>;
       bgi::rtree<SegmentValue, bgi::quadratic<16>> segments;
       bgi::rtree<SlaveValue, bgi::quadratic<16>>   slaves;
-      std::vector<SegmentValue>                    segment_scratch;
-      std::vector<SlaveValue>                      slave_scratch;
-      std::vector<SegmentValue>                    segment_hits;
-      std::vector<SlaveValue>                      slave_hits;
+      /** The values in the trees in the order they went in: bulk-loaded
+       * at the last rebuild (the first n_bulk_segments and n_bulk_slaves),
+       * then inserted one by one. A checkpoint rebuilds the same trees
+       * from them, so the queries return their hits in the same order. */
+      std::vector<SegmentValue> segment_log;
+      std::vector<SlaveValue>   slave_log;
+      std::size_t               n_bulk_segments = 0, n_bulk_slaves = 0;
+
+      void
+      insert(const SegmentValue &value)
+      {
+        segments.insert(value);
+        segment_log.push_back(value);
+      }
+
+      void
+      insert(const SlaveValue &value)
+      {
+        slaves.insert(value);
+        slave_log.push_back(value);
+      }
+
+      /** The trees of the logs. */
+      void
+      build_from_logs()
+      {
+        segments = decltype(segments)(segment_log.begin(),
+                                      segment_log.begin() + n_bulk_segments);
+        for (std::size_t i = n_bulk_segments; i < segment_log.size(); ++i)
+          segments.insert(segment_log[i]);
+        slaves = decltype(slaves)(slave_log.begin(),
+                                  slave_log.begin() + n_bulk_slaves);
+        for (std::size_t i = n_bulk_slaves; i < slave_log.size(); ++i)
+          slaves.insert(slave_log[i]);
+      }
+      std::vector<SegmentValue> segment_hits;
+      std::vector<SlaveValue>   slave_hits;
     };
 
     namespace
@@ -317,7 +350,7 @@ namespace pbx
       ++n_rebuilds;
       for (unsigned int i = 0; i < tracked_dofs.size(); ++i)
         tracked_reference[i] = u[tracked_dofs[i]];
-      auto &seg = trees->segment_scratch;
+      auto &seg = trees->segment_log;
       seg.clear();
       seg.reserve(segments.size());
       for (unsigned int k = 0; k < segments.size(); ++k)
@@ -332,7 +365,8 @@ namespace pbx
                            k);
         }
       trees->segments = decltype(trees->segments)(seg.begin(), seg.end());
-      auto &sl        = trees->slave_scratch;
+      trees->n_bulk_segments = seg.size();
+      auto &sl               = trees->slave_log;
       sl.clear();
       sl.reserve(slaves.size());
       for (unsigned int s = 0; s < slaves.size(); ++s)
@@ -341,7 +375,8 @@ namespace pbx
           sl.emplace_back(Point(v.X[0] + u[v.dofs[0]], v.X[1] + u[v.dofs[1]]),
                           s);
         }
-      trees->slaves = decltype(trees->slaves)(sl.begin(), sl.end());
+      trees->slaves        = decltype(trees->slaves)(sl.begin(), sl.end());
+      trees->n_bulk_slaves = sl.size();
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
           candidates[s].clear();
@@ -402,21 +437,20 @@ namespace pbx
       for (unsigned int k = first_segment; k < segments.size(); ++k)
         {
           const Segment &m = segments[k];
-          trees->segments.insert(
-            std::make_pair(segment_box(m.X[0] + u[m.dofs[0]],
-                                       m.X[1] + u[m.dofs[1]],
-                                       m.X[2] + u[m.dofs[2]],
-                                       m.X[3] + u[m.dofs[3]],
-                                       0.,
-                                       margin),
-                           k));
+          trees->insert(std::make_pair(segment_box(m.X[0] + u[m.dofs[0]],
+                                                   m.X[1] + u[m.dofs[1]],
+                                                   m.X[2] + u[m.dofs[2]],
+                                                   m.X[3] + u[m.dofs[3]],
+                                                   0.,
+                                                   margin),
+                                       k));
           find_slaves_of_segment(k, u, margin + 2 * delta);
         }
       for (unsigned int s = first_slave; s < slaves.size(); ++s)
         {
           find_candidates_of_slave(s, u, 2 * delta);
           const Slave &v = slaves[s];
-          trees->slaves.insert(
+          trees->insert(
             std::make_pair(Point(v.X[0] + u[v.dofs[0]], v.X[1] + u[v.dofs[1]]),
                            s));
         }
@@ -1010,6 +1044,126 @@ namespace pbx
       const auto it = face_index.find(face);
       return it != face_index.end() &&
              (pair_flags[2 * it->second + pair] & released_flag);
+    }
+
+    // ---------------------------------------------------------------------
+    // Checkpoints
+    // ---------------------------------------------------------------------
+
+    template <typename Archive, typename Surfaces>
+    void
+    ContactSurfaces::serialize_members(const Archive &archive, Surfaces &s)
+    {
+      archive(s.pending);
+      archive(s.face_index);
+      archive(s.pair_dofs);
+      archive(s.pair_tangent);
+      archive(s.pair_slots);
+      archive(s.pair_weight);
+      archive(s.pair_type);
+      archive(s.pair_phase);
+      archive(s.pair_flags);
+      archive(s.pair_slave_base);
+      archive(s.pair_segment_base);
+      archive(s.pair_order);
+      archive(s.segments);
+      archive(s.slaves);
+      archive(s.candidates);
+      archive(s.slave_of_dof);
+      archive(s.free_sides_added);
+      archive(s.tracked_dofs);
+      archive(s.tracked_reference);
+      archive(s.tracked_index);
+      archive(s.n_rebuilds);
+      archive(s.constraints);
+      archive(s.touched);
+      archive(s.touched_slot);
+      archive(s.prescribed_slots);
+      archive(s.slot_velocity);
+      archive(s.slot_position);
+      archive(s.slot_inverse_mass);
+      archive(s.slot_impulse);
+      archive(s.slot_old_velocity);
+      archive(s.ledger.friction.work);
+      archive(s.ledger.normal_loss);
+      archive(s.ledger.boundary_impulses);
+      archive(s.node_heat);
+      archive(s.n_closed_pairs);
+      archive(s.n_active_slaves);
+      archive(s.n_closed_slaves);
+      archive(s.max_penetration);
+      archive(s.n_sweeps);
+      archive(s.largest_motion);
+    }
+
+    namespace
+    {
+
+      /** The values of a tree log as plain numbers. */
+      template <typename Value>
+      std::vector<std::pair<std::array<double, 4>, unsigned int>>
+      flat_log(const std::vector<Value> &log)
+      {
+        std::vector<std::pair<std::array<double, 4>, unsigned int>> flat;
+        flat.reserve(log.size());
+        for (const auto &[geometry, index] : log)
+          {
+            if constexpr (std::is_same<std::decay_t<decltype(geometry)>,
+                                       Box>::value)
+              flat.push_back({{{bg::get<bg::min_corner, 0>(geometry),
+                                bg::get<bg::min_corner, 1>(geometry),
+                                bg::get<bg::max_corner, 0>(geometry),
+                                bg::get<bg::max_corner, 1>(geometry)}},
+                              index});
+            else
+              flat.push_back(
+                {{{bg::get<0>(geometry), bg::get<1>(geometry), 0., 0.}},
+                 index});
+          }
+        return flat;
+      }
+    } // namespace
+
+    void
+    ContactSurfaces::save(Checkpoint::Writer &writer) const
+    {
+      serialize_members([&writer](const auto &member) { writer.put(member); },
+                        *this);
+      writer.put(trees != nullptr);
+      if (trees)
+        {
+          writer.put(flat_log(trees->segment_log));
+          writer.put(trees->n_bulk_segments);
+          writer.put(flat_log(trees->slave_log));
+          writer.put(trees->n_bulk_slaves);
+        }
+    }
+
+    void
+    ContactSurfaces::load(Checkpoint::Reader &reader)
+    {
+      serialize_members([&reader](auto &member) { reader.get(member); }, *this);
+      bool with_trees;
+      reader.get(with_trees);
+      trees.reset();
+      if (!with_trees)
+        return;
+      trees = std::make_unique<SearchTrees>();
+      std::vector<std::pair<std::array<double, 4>, unsigned int>> flat;
+      reader.get(flat);
+      for (const auto &[x, index] : flat)
+        trees->segment_log.emplace_back(Box(Point(x[0], x[1]),
+                                            Point(x[2], x[3])),
+                                        index);
+      reader.get(trees->n_bulk_segments);
+      reader.get(flat);
+      for (const auto &[x, index] : flat)
+        trees->slave_log.emplace_back(Point(x[0], x[1]), index);
+      reader.get(trees->n_bulk_slaves);
+      if (trees->n_bulk_segments > trees->segment_log.size() ||
+          trees->n_bulk_slaves > trees->slave_log.size())
+        reader.mismatch("the search trees are damaged");
+      trees->build_from_logs();
     }
   } // namespace Contact
 } // namespace pbx

@@ -735,5 +735,33 @@ namespace pbx
               << "\n";
         }
     }
+
+    void
+    TemperatureField::save(Checkpoint::Writer &writer) const
+    {
+      writer.put_local_elements(theta);
+      writer.put_local_elements(heat_increment);
+      writer.put_local_elements(flux);
+      writer.put(tau_max);
+      writer.put(pending_time);
+      writer.put(added_heat_local);
+      writer.put(applied_heat_local);
+      writer.put(n_substeps);
+      writer.put(n_thermal_steps);
+    }
+
+    void
+    TemperatureField::load(Checkpoint::Reader &reader)
+    {
+      reader.get_local_elements(theta);
+      reader.get_local_elements(heat_increment);
+      reader.get_local_elements(flux);
+      reader.get(tau_max);
+      reader.get(pending_time);
+      reader.get(added_heat_local);
+      reader.get(applied_heat_local);
+      reader.get(n_substeps);
+      reader.get(n_thermal_steps);
+    }
   } // namespace Heat
 } // namespace pbx

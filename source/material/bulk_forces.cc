@@ -112,5 +112,33 @@ namespace pbx
         e += mesh.cell_area[c] * stored_energy[c];
       return e;
     }
+
+    void
+    BulkForces::save(Checkpoint::Writer &writer) const
+    {
+      for (const auto *values : {&F,
+                                 &F_old,
+                                 &P,
+                                 &temperature,
+                                 &history,
+                                 &stored_energy,
+                                 &dissipation,
+                                 &dissipated})
+        writer.put(*values);
+    }
+
+    void
+    BulkForces::load(Checkpoint::Reader &reader)
+    {
+      for (auto *values : {&F,
+                           &F_old,
+                           &P,
+                           &temperature,
+                           &history,
+                           &stored_energy,
+                           &dissipation,
+                           &dissipated})
+        reader.get_same_size(*values);
+    }
   } // namespace Material
 } // namespace pbx

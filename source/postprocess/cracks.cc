@@ -106,6 +106,19 @@ namespace pbx
           write_on_root(comm, folder + "/cracks.pvd", pvd.str());
         }
 
+        void
+        save(const Solver::Simulation &,
+             Checkpoint::Writer &writer) const override
+        {
+          writer.put(records);
+        }
+
+        void
+        load(const Solver::Simulation &, Checkpoint::Reader &reader) override
+        {
+          reader.get(records);
+        }
+
       private:
         std::vector<std::pair<double, std::string>> records; // process 0
       };

@@ -127,10 +127,9 @@ namespace pbx
                 ".h5";
               data_out.write_hdf5_parallel(filter, folder + "/" + name, comm);
               xdmf_entries.push_back(
-                data_out.create_xdmf_entry(filter,
-                                           name,
-                                           simulation.time(),
-                                           comm));
+                data_out
+                  .create_xdmf_entry(filter, name, simulation.time(), comm)
+                  .get_xdmf_content(3, dealii::ReferenceCells::Triangle));
               // The XDMF record (as DataOut::write_xdmf_file() writes it),
               // written whole and renamed, a failure thrown everywhere.
               std::ostringstream xdmf;
@@ -140,9 +139,7 @@ namespace pbx
                    << "    <Grid Name=\"CellTime\" GridType=\"Collection\" "
                       "CollectionType=\"Temporal\">\n";
               for (const auto &entry : xdmf_entries)
-                xdmf << entry.get_xdmf_content(
-                  3,
-                  dealii::ReferenceCells::Triangle);
+                xdmf << entry;
               xdmf << "    </Grid>\n  </Domain>\n</Xdmf>\n";
               write_on_root(comm, folder + "/solution.xdmf", xdmf.str());
               return;
@@ -166,10 +163,26 @@ namespace pbx
           write_on_root(comm, folder + "/solution.pvd", pvd.str());
         }
 
+        void
+        save(const Solver::Simulation &,
+             Checkpoint::Writer &writer) const override
+        {
+          writer.put(records);
+          writer.put(xdmf_entries);
+        }
+
+        void
+        load(const Solver::Simulation &, Checkpoint::Reader &reader) override
+        {
+          reader.get(records);
+          reader.get(xdmf_entries);
+        }
+
       private:
         bool                                        hdf5 = false;
         std::vector<std::pair<double, std::string>> records;
-        std::vector<dealii::XDMFEntry>              xdmf_entries;
+        /** The XDMF grids of the outputs so far (with hdf5). */
+        std::vector<std::string> xdmf_entries;
       };
     } // namespace
 

@@ -117,6 +117,33 @@ namespace pbx
                     << "\n";
         }
 
+        void
+        save(const Solver::Simulation &simulation,
+             Checkpoint::Writer       &writer) const override
+        {
+          const MPI_Comm comm = simulation.get_mpi_communicator();
+          for (const auto *name : {"/stress_strain.csv", "/energy.csv"})
+            save_file_size(comm,
+                           simulation.get_output_directory() + name,
+                           writer);
+        }
+
+        void
+        load(const Solver::Simulation &simulation,
+             Checkpoint::Reader       &reader) override
+        {
+          const MPI_Comm     comm   = simulation.get_mpi_communicator();
+          const std::string &folder = simulation.get_output_directory();
+          restore_file_size(comm, folder + "/stress_strain.csv", reader);
+          restore_file_size(comm, folder + "/energy.csv", reader);
+          if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+            return;
+          stress_strain.open(folder + "/stress_strain.csv", std::ios::app);
+          energy.open(folder + "/energy.csv", std::ios::app);
+          stress_strain << std::setprecision(10);
+          energy << std::setprecision(10);
+        }
+
       private:
         std::ofstream stress_strain, energy; // process 0
       };

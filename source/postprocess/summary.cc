@@ -134,6 +134,19 @@ namespace pbx
             std::cout << "\n" << s.str();
         }
 
+        void
+        save(const Solver::Simulation &,
+             Checkpoint::Writer &writer) const override
+        {
+          writer.put(friction_onset_strain);
+        }
+
+        void
+        load(const Solver::Simulation &, Checkpoint::Reader &reader) override
+        {
+          reader.get(friction_onset_strain);
+        }
+
       private:
         double friction_onset_strain = -1; // none yet
       };

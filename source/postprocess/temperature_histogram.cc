@@ -30,14 +30,41 @@ namespace pbx
           if (dealii::Utilities::MPI::this_mpi_process(
                 simulation.get_mpi_communicator()) == 0)
             {
-              histogram.open(simulation.get_output_directory() +
-                               "/temperature_histogram.csv",
+              histogram.open(file_name(simulation),
                              cycle == 0 ? std::ios::out : std::ios::app);
               histogram << std::setprecision(10);
               if (cycle == 0)
                 histogram << Heat::TemperatureField::histogram_header() << '\n';
             }
           heat->write_histogram(histogram, simulation.time());
+        }
+
+        void
+        save(const Solver::Simulation &simulation,
+             Checkpoint::Writer       &writer) const override
+        {
+          if (simulation.get_heat() != nullptr)
+            save_file_size(simulation.get_mpi_communicator(),
+                           file_name(simulation),
+                           writer);
+        }
+
+        void
+        load(const Solver::Simulation &simulation,
+             Checkpoint::Reader       &reader) override
+        {
+          if (simulation.get_heat() != nullptr)
+            restore_file_size(simulation.get_mpi_communicator(),
+                              file_name(simulation),
+                              reader);
+        }
+
+      private:
+        static std::string
+        file_name(const Solver::Simulation &simulation)
+        {
+          return simulation.get_output_directory() +
+                 "/temperature_histogram.csv";
         }
       };
     } // namespace

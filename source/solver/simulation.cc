@@ -118,6 +118,19 @@ namespace pbx
                         "Time between VTU field outputs (0: only the first "
                         "and the last). Units: s.");
       prm.declare_entry(
+        "Checkpoint interval",
+        "0",
+        dealii::Patterns::Double(0),
+        "Simulated time between checkpoints (checkpoint.h5 in the output "
+        "folder, the whole state; pbx-cfem --resume FOLDER goes on from the "
+        "last one); 0: none by simulated time. Units: s.");
+      prm.declare_entry(
+        "Checkpoint wall interval",
+        "120",
+        dealii::Patterns::Double(0),
+        "Wall-clock time between checkpoints; 0: none by wall time. A run "
+        "stopped by SIGINT or SIGTERM writes one too. Units: s.");
+      prm.declare_entry(
         "Test mode",
         "false",
         dealii::Patterns::Bool(),
@@ -199,15 +212,25 @@ namespace pbx
                   dealii::ExcMessage("Time/End time must be positive (s)."));
 
       prm.enter_subsection("Output");
-      output_directory = prm.get("Directory");
-      history_interval = prm.get_double("History interval");
-      field_interval   = prm.get_double("Field interval");
-      test_mode        = prm.get_bool("Test mode");
-      const std::string postprocessor_names = prm.get("Postprocessors");
+      output_directory            = prm.get("Directory");
+      history_interval            = prm.get_double("History interval");
+      field_interval              = prm.get_double("Field interval");
+      checkpoint_interval         = prm.get_double("Checkpoint interval");
+      checkpoint_wall_interval    = prm.get_double("Checkpoint wall interval");
+      test_mode                   = prm.get_bool("Test mode");
+      const std::string selection = prm.get("Postprocessors");
       postprocessors =
-        Postprocess::PostprocessorFactory::create(postprocessor_names, prm);
+        Postprocess::PostprocessorFactory::create(selection, prm);
+      postprocessor_names =
+        Postprocess::PostprocessorFactory::selected_names(selection);
       prm.leave_subsection();
-      if (postprocessor_names.empty())
+      AssertThrow(checkpoint_interval == 0 || Checkpoint::available(),
+                  dealii::ExcMessage(
+                    "Output/Checkpoint interval: checkpoints need HDF5, and "
+                    "this deal.II is built without it; set it to 0."));
+      if (!Checkpoint::available())
+        checkpoint_wall_interval = 0;
+      if (selection.empty())
         pcout << "Warning: Output/Postprocessors is empty: the run writes no "
                  "results but the parameter and microstructure files.\n";
       AssertThrow(!output_directory.empty(),

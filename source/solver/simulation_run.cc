@@ -9,9 +9,10 @@
 
 #include <deal.II/base/array_view.h>
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/timer.h>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -221,12 +222,13 @@ namespace pbx
     }
 
     void
-    Simulation::output_fields(const unsigned int cycle)
+    Simulation::output_fields()
     {
       stepping.update_ghost_values();
       for (const auto &p : postprocessors)
-        p->fields(*this, cycle);
-      last_field_time = stepping.time();
+        p->fields(*this, schedule.field_cycle);
+      ++schedule.field_cycle;
+      schedule.last_field_time = stepping.time();
     }
 
     void
@@ -249,6 +251,89 @@ namespace pbx
       Microstructure::print_statistics(statistics, std::cout);
     }
 
+    // ---------------------------------------------------------------------
+    // Checkpoints
+    // ---------------------------------------------------------------------
+
+    namespace
+    {
+      double
+      wall_clock()
+      {
+        return std::chrono::duration<double>(
+                 std::chrono::steady_clock::now().time_since_epoch())
+          .count();
+      }
+    } // namespace
+
+    void
+    Simulation::write_checkpoint() const
+    {
+      Checkpoint::Writer writer;
+      writer.part("time stepping");
+      stepping.save(writer);
+      writer.part("bulk");
+      bulk_forces.save(writer);
+      writer.part("cohesive faces");
+      cohesive_forces.save(writer);
+      writer.part("contact");
+      if (contact)
+        contact->save(writer);
+      writer.part("heat");
+      if (heat)
+        heat->save(writer);
+      writer.part("run");
+      writer.put(energy_local);
+      writer.put(history_points);
+      OutputSchedule now = schedule;
+      now.earlier_wall_time += wall_clock() - loop_start_wall;
+      writer.put(now);
+      for (unsigned int i = 0; i < postprocessors.size(); ++i)
+        {
+          writer.part("postprocessor " + postprocessor_names[i]);
+          postprocessors[i]->save(*this, writer);
+        }
+      Checkpoint::Info info;
+      info.version     = Checkpoint::format_version;
+      info.n_processes = dealii::Utilities::MPI::n_mpi_processes(comm);
+      info.time        = stepping.time();
+      info.step        = stepping.step_number();
+      info.parameters  = prm_text;
+      Checkpoint::write(checkpoint_file(), writer, info, comm);
+    }
+
+    void
+    Simulation::load_checkpoint()
+    {
+      Checkpoint::Reader reader = Checkpoint::read(checkpoint_file(), comm);
+      reader.part("time stepping");
+      stepping.load(reader);
+      reader.part("bulk");
+      bulk_forces.load(reader);
+      reader.part("cohesive faces");
+      cohesive_forces.load(reader);
+      reader.part("contact");
+      if (contact)
+        contact->load(reader);
+      reader.part("heat");
+      if (heat)
+        heat->load(reader);
+      reader.part("run");
+      reader.get(energy_local);
+      reader.get(history_points);
+      reader.get(schedule);
+      for (unsigned int i = 0; i < postprocessors.size(); ++i)
+        {
+          reader.part("postprocessor " + postprocessor_names[i]);
+          postprocessors[i]->load(*this, reader);
+        }
+      reader.finish();
+    }
+
+    // ---------------------------------------------------------------------
+    // The time loop
+    // ---------------------------------------------------------------------
+
     void
     Simulation::run()
     {
@@ -266,6 +351,9 @@ namespace pbx
               << prm_text;
             if (access(output_directory.c_str(), W_OK | X_OK) != 0)
               problem = "cannot write into it";
+            // A checkpoint of an earlier run in this folder is not this
+            // run's.
+            std::filesystem::remove(checkpoint_file());
           }
         catch (const std::exception &e)
           {
@@ -278,23 +366,51 @@ namespace pbx
       write_microstructure();
       for (const auto &p : postprocessors)
         p->initialize(*this);
-
-      auto previous_int   = std::signal(SIGINT, on_interrupt);
-      auto previous_term  = std::signal(SIGTERM, on_interrupt);
-      interrupt_requested = 0;
-      stopped_by          = 0;
-
-      dealii::Timer timer;
+      schedule              = OutputSchedule();
+      schedule.next_history = history_interval;
+      schedule.next_field = field_interval > 0 ? field_interval : 2 * end_time;
+      schedule.next_checkpoint =
+        checkpoint_interval > 0 ? checkpoint_interval : 2 * end_time;
+      loop_start_wall = wall_clock();
       output_history_row();
-      unsigned int cycle = 0;
-      output_fields(cycle++);
+      output_fields();
+      run_steps();
+    }
 
-      const bool progress     = root && !test_mode && isatty(STDOUT_FILENO);
-      double     next_history = history_interval;
-      double next_field = field_interval > 0 ? field_interval : 2 * end_time;
-      double next_progress_wall = 1.0;
-      bool   interrupted        = false;
-      const double tolerance    = 1e-9 * stepping.time_step();
+    void
+    Simulation::resume()
+    {
+      std::string problem;
+      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0 &&
+          access(output_directory.c_str(), W_OK | X_OK) != 0)
+        problem = "cannot write into it";
+      problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+      AssertThrow(problem.empty(),
+                  dealii::ExcMessage("Output/Directory = " + output_directory +
+                                     ": " + problem));
+      load_checkpoint();
+      loop_start_wall = wall_clock();
+      pcout << "Resuming at t = " << stepping.time() << " s, step "
+            << stepping.step_number() << ".\n";
+      run_steps();
+    }
+
+    void
+    Simulation::run_steps()
+    {
+      const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+      auto       previous_int  = std::signal(SIGINT, on_interrupt);
+      auto       previous_term = std::signal(SIGTERM, on_interrupt);
+      interrupt_requested      = 0;
+      stopped_by               = 0;
+
+      const bool   progress      = root && !test_mode && isatty(STDOUT_FILENO);
+      const double start_time    = stepping.time();
+      double       next_progress = 1.0;
+      double       next_checkpoint_wall =
+        checkpoint_wall_interval > 0 ? checkpoint_wall_interval : -1;
+      bool         interrupted = false;
+      const double tolerance   = 1e-9 * stepping.initial_time_step();
       std::string  stop_reason;
       try
         {
@@ -303,26 +419,28 @@ namespace pbx
               const double t  = stepping.time();
               const double dt = stepping.time_step();
               const bool   history_due =
-                t + dt >= next_history - tolerance || t + 2 * dt >= end_time;
+                t + dt >= schedule.next_history - tolerance ||
+                t + 2 * dt >= end_time;
               stepping.make_one_step(history_due, end_time);
               const double t_new = stepping.time();
               if (history_due)
                 {
                   output_history_row();
-                  while (next_history <= t_new + tolerance)
-                    next_history += history_interval;
+                  while (schedule.next_history <= t_new + tolerance)
+                    schedule.next_history += history_interval;
                 }
-              if (t_new >= next_field - tolerance)
+              if (t_new >= schedule.next_field - tolerance)
                 {
-                  output_fields(cycle++);
-                  while (next_field <= t_new + tolerance)
-                    next_field += field_interval;
+                  output_fields();
+                  while (schedule.next_field <= t_new + tolerance)
+                    schedule.next_field += field_interval;
                 }
-              if (progress && timer.wall_time() >= next_progress_wall)
+              const double elapsed = wall_clock() - loop_start_wall;
+              if (progress && elapsed >= next_progress)
                 {
-                  const HistoryPoint p       = history_points.back();
-                  const double       elapsed = timer.wall_time();
-                  const double       eta     = elapsed * (end_time / t_new - 1);
+                  const HistoryPoint p   = history_points.back();
+                  const double       eta = elapsed * (end_time - t_new) /
+                                     std::max(t_new - start_time, 1e-30);
                   std::cout
                     << "\r  step " << stepping.step_number()
                     << "  t = " << std::fixed << std::setprecision(3)
@@ -330,24 +448,45 @@ namespace pbx
                     << p.strain * 100 << " %  stress = " << std::setprecision(1)
                     << p.stress * 1e-6 << " MPa  ETA " << duration(eta)
                     << "    " << std::defaultfloat << std::flush;
-                  next_progress_wall = elapsed + 1.0;
+                  next_progress = elapsed + 1.0;
                 }
-              if (stepping.step_number() % 64 == 0)
-                {
-                  stopped_by =
-                    dealii::Utilities::MPI::max(int(interrupt_requested), comm);
-                  if (stopped_by != 0)
-                    {
-                      interrupted = true;
-                      break;
-                    }
-                }
-              const HistoryPoint &last = history_points.back();
-              if (!std::isfinite(last.stress))
+              if (!std::isfinite(history_points.back().stress))
                 throw StepFailure(
                   "The solution is no longer finite at step " +
                   std::to_string(stepping.step_number()) +
                   "; the time step may be too large for this scene.");
+              bool checkpoint_due =
+                t_new >= schedule.next_checkpoint - tolerance;
+              if (checkpoint_due)
+                while (schedule.next_checkpoint <= t_new + tolerance)
+                  schedule.next_checkpoint += checkpoint_interval;
+              if (stepping.step_number() % 64 == 0)
+                {
+                  // One reduction for the signals and the wall clock.
+                  std::array<int, 2> flags = {
+                    {int(interrupt_requested),
+                     next_checkpoint_wall > 0 &&
+                       elapsed >= next_checkpoint_wall}};
+                  dealii::Utilities::MPI::max(dealii::ArrayView<const int>(
+                                                flags),
+                                              comm,
+                                              dealii::ArrayView<int>(flags));
+                  stopped_by = flags[0];
+                  if (flags[1])
+                    {
+                      checkpoint_due       = true;
+                      next_checkpoint_wall = elapsed + checkpoint_wall_interval;
+                    }
+                  if (stopped_by != 0)
+                    {
+                      interrupted    = true;
+                      checkpoint_due = Checkpoint::available();
+                    }
+                }
+              if (checkpoint_due)
+                write_checkpoint();
+              if (interrupted)
+                break;
             }
         }
       catch (const StepFailure &failure)
@@ -362,18 +501,23 @@ namespace pbx
       if (interrupted && stop_reason.empty())
         {
           pcout << "\nInterrupted at t = " << stepping.time()
-                << " s: writing the results so far.\n";
+                << " s: writing the results so far"
+                << (Checkpoint::available() ?
+                      "; pbx-cfem --resume " + output_directory +
+                        " goes on from here.\n" :
+                      std::string(".\n"));
           output_history_row();
         }
-      if (last_field_time < stepping.time())
-        output_fields(cycle++);
+      if (schedule.last_field_time < stepping.time())
+        output_fields();
       std::signal(SIGINT, previous_int);
       std::signal(SIGTERM, previous_term);
 
       Postprocess::RunEnd end;
       end.interrupted = interrupted;
       end.stop_reason = stop_reason;
-      end.wall_time   = timer.wall_time();
+      end.wall_time =
+        schedule.earlier_wall_time + wall_clock() - loop_start_wall;
       for (const auto &p : postprocessors)
         p->finish(*this, end);
       if (!stop_reason.empty())

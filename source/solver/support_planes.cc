@@ -130,5 +130,21 @@ namespace pbx
       const auto sums = window_sums();
       return sums[2] > 0 ? sums[1] / sums[2] : 0.;
     }
+
+    void
+    SupportPlanes::save(Checkpoint::Writer &writer) const
+    {
+      writer.put(near);
+      writer.put(impulses);
+      writer.put(anvil_impulses);
+    }
+
+    void
+    SupportPlanes::load(Checkpoint::Reader &reader)
+    {
+      reader.get(near);
+      reader.get(impulses);
+      reader.get(anvil_impulses);
+    }
   } // namespace Solver
 } // namespace pbx

@@ -492,5 +492,48 @@ namespace pbx
           }
       throw StepFailure("A cell is inverted (det F is not finite).");
     }
+
+    void
+    TimeStepping::save(Checkpoint::Writer &writer) const
+    {
+      writer.put_local_elements(current_u);
+      writer.put_local_elements(current_v);
+      writer.put_local_elements(current_f);
+      writer.put(model.contact != nullptr);
+      if (model.contact)
+        writer.put_local_elements(contact_scratch);
+      supports.save(writer);
+      writer.put(top_reaction);
+      writer.put(contact_active);
+      writer.put(bulk_omega2);
+      writer.put(worst_cell);
+      writer.put(dt);
+      writer.put(current_time);
+      writer.put(n_steps);
+      writer.put(stats);
+    }
+
+    void
+    TimeStepping::load(Checkpoint::Reader &reader)
+    {
+      reader.get_local_elements(current_u);
+      reader.get_local_elements(current_v);
+      reader.get_local_elements(current_f);
+      bool with_contact;
+      reader.get(with_contact);
+      if (with_contact != (model.contact != nullptr))
+        reader.mismatch("contact is on in one and off in the other");
+      if (model.contact)
+        reader.get_local_elements(contact_scratch);
+      supports.load(reader);
+      reader.get_same_size(top_reaction);
+      reader.get(contact_active);
+      reader.get(bulk_omega2);
+      reader.get(worst_cell);
+      reader.get(dt);
+      reader.get(current_time);
+      reader.get(n_steps);
+      reader.get(stats);
+    }
   } // namespace Solver
 } // namespace pbx

@@ -1,6 +1,7 @@
 #ifndef pbx_cohesive_cohesive_forces_h
 #define pbx_cohesive_cohesive_forces_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/cohesive/bilinear_law.h>
 #include <pbx/mesh/flat_mesh.h>
 
@@ -106,6 +107,14 @@ namespace pbx
       /** Failed faces of this process per interface type. */
       std::array<unsigned int, n_interface_types>
       count_failed(const Mesh::FlatMesh &mesh) const;
+
+      /** Write the state that the steps change (checkpoints). */
+      void
+      save(Checkpoint::Writer &writer) const;
+
+      /** Read it back into a CohesiveForces set up for the same scene. */
+      void
+      load(Checkpoint::Reader &reader);
 
     private:
       std::vector<double>                                lambda_max;

@@ -1,6 +1,7 @@
 #ifndef pbx_contact_contact_surfaces_h
 #define pbx_contact_contact_surfaces_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/contact/contact_laws.h>
 #include <pbx/contact/heat_partition.h>
 
@@ -325,6 +326,14 @@ namespace pbx
       bool
       pair_released(const unsigned int face, const unsigned int pair) const;
 
+      /** Write the state that the steps change (checkpoints). */
+      void
+      save(Checkpoint::Writer &writer) const;
+
+      /** Read it back into a ContactSurfaces set up for the same scene. */
+      void
+      load(Checkpoint::Reader &reader);
+
     private:
       struct Segment
       {
@@ -387,6 +396,12 @@ namespace pbx
       };
 
       struct SearchTrees;
+
+      /** Call @p archive on every member the steps change (save(), load()).
+       */
+      template <typename Archive, typename Surfaces>
+      static void
+      serialize_members(const Archive &archive, Surfaces &surfaces);
 
       void
       register_pending(const double *u);

@@ -1,6 +1,7 @@
 #ifndef pbx_heat_temperature_field_h
 #define pbx_heat_temperature_field_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/heat/thermal_properties.h>
 #include <pbx/mesh/flat_mesh.h>
 
@@ -346,6 +347,14 @@ namespace pbx
       {
         return n_independent;
       }
+
+      /** Write the state that the steps change (checkpoints). */
+      void
+      save(Checkpoint::Writer &writer) const;
+
+      /** Read it back into a TemperatureField set up for the same scene. */
+      void
+      load(Checkpoint::Reader &reader);
 
     private:
       [[noreturn]] void

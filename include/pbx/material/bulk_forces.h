@@ -1,6 +1,7 @@
 #ifndef pbx_material_bulk_forces_h
 #define pbx_material_bulk_forces_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/material/bulk_law.h>
 #include <pbx/mesh/flat_mesh.h>
 
@@ -165,6 +166,14 @@ namespace pbx
       {
         return temperature;
       }
+
+      /** Write the state that the steps change (checkpoints). */
+      void
+      save(Checkpoint::Writer &writer) const;
+
+      /** Read it back into a BulkForces set up for the same scene. */
+      void
+      load(Checkpoint::Reader &reader);
 
     private:
       std::array<const BulkLaw *, 2> laws = {{nullptr, nullptr}};

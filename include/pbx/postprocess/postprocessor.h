@@ -1,6 +1,7 @@
 #ifndef pbx_postprocess_postprocessor_h
 #define pbx_postprocess_postprocessor_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/base/registry.h>
 #include <pbx/postprocess/curve_analysis.h>
 #include <pbx/solver/energy_ledger.h>
@@ -97,7 +98,46 @@ namespace pbx
         (void)simulation;
         (void)end;
       }
+
+      /** Write what the postprocessor keeps between events into a
+       * checkpoint (Simulation::write_checkpoint()); nothing here. */
+      virtual void
+      save(const Solver::Simulation &simulation,
+           Checkpoint::Writer       &writer) const
+      {
+        (void)simulation;
+        (void)writer;
+      }
+
+      /** A resumed run calls this instead of initialize(): read back what
+       * save() wrote and bring the postprocessor's files to the state of
+       * the checkpoint. */
+      virtual void
+      load(const Solver::Simulation &simulation, Checkpoint::Reader &reader)
+      {
+        (void)simulation;
+        (void)reader;
+      }
     };
+
+    /**
+     * For save(): the size of the file @p path (bytes, on process 0; the
+     * file must be flushed).
+     */
+    void
+    save_file_size(const MPI_Comm      comm,
+                   const std::string  &path,
+                   Checkpoint::Writer &writer);
+
+    /**
+     * For load(): cut the file @p path back to the size save_file_size()
+     * wrote, so that what the run wrote after the checkpoint is gone. A
+     * file shorter than that is refused (collective).
+     */
+    void
+    restore_file_size(const MPI_Comm      comm,
+                      const std::string  &path,
+                      Checkpoint::Reader &reader);
 
     /**
      * Write @p text to @p path atomically on process 0 (write_atomically());
@@ -134,6 +174,10 @@ namespace pbx
        * names, from the entries of "Output" (the current subsection). */
       std::vector<std::unique_ptr<Postprocessor>>
       create(const std::string &selection, dealii::ParameterHandler &prm);
+
+      /** The names in @p selection in the order create() makes them. */
+      std::vector<std::string>
+      selected_names(const std::string &selection);
     } // namespace PostprocessorFactory
   }   // namespace Postprocess
 } // namespace pbx

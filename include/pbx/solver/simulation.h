@@ -73,9 +73,28 @@ namespace pbx
       setup();
 
       /** The time loop with all output. A SIGINT or SIGTERM stops it after
-       * the results so far are written (stop_signal()). */
+       * the results so far and a checkpoint are written (stop_signal()). */
       void
       run();
+
+      /**
+       * Go on with the run whose checkpoint is in the output folder
+       * (checkpoint_file()), as run() would have gone on from there: set up
+       * the scene of the checkpoint's parameters first. Collective.
+       */
+      void
+      resume();
+
+      /** The checkpoint of a run: checkpoint.h5 in the output folder. */
+      std::string
+      checkpoint_file() const
+      {
+        return output_directory + "/checkpoint.h5";
+      }
+
+      /** Write the state into checkpoint_file() (collective). */
+      void
+      write_checkpoint() const;
 
       /** The signal that stopped the last run() (SIGINT, SIGTERM), 0 if
        * none did. */
@@ -273,7 +292,15 @@ namespace pbx
 
       /** A field output to every postprocessor (collective). */
       void
-      output_fields(const unsigned int cycle);
+      output_fields();
+
+      /** The loop of run() and resume(), from the current state. */
+      void
+      run_steps();
+
+      /** Read the state of checkpoint_file() (collective). */
+      void
+      load_checkpoint();
 
       MPI_Comm                   comm;
       dealii::ConditionalOStream pcout;
@@ -293,6 +320,8 @@ namespace pbx
       double                                          maximum_steps;
       double                                          history_interval;
       double                                          field_interval;
+      double                                          checkpoint_interval;
+      double                                          checkpoint_wall_interval;
       bool                                            test_mode;
 
       // deal.II objects (set-up and output only)
@@ -315,10 +344,27 @@ namespace pbx
 
       // Output
       std::vector<std::unique_ptr<Postprocess::Postprocessor>> postprocessors;
-      std::vector<HistoryPoint> history_points; // every process
-      /** Time of the last field output (s; none yet: -1). */
-      double last_field_time = -1;
-      int    stopped_by      = 0; // see stop_signal()
+      std::vector<std::string>  postprocessor_names; // in the same order
+      std::vector<HistoryPoint> history_points;      // every process
+
+      /** Where the loop of run() stands; in the checkpoints. */
+      struct OutputSchedule
+      {
+        double       next_history    = 0; //!< s
+        double       next_field      = 0; //!< s
+        double       next_checkpoint = 0; //!< s (simulated time)
+        unsigned int field_cycle     = 0; //!< number of the next output
+        /** Time of the last field output (s; none yet: -1). */
+        double last_field_time = -1;
+        /** Wall time of the run before this process started it (s, a
+         * resumed run's earlier parts). */
+        double earlier_wall_time = 0;
+      };
+      OutputSchedule schedule;
+      /** Wall time (s) at which this process started the loop. */
+      double loop_start_wall = 0;
+
+      int stopped_by = 0; // see stop_signal()
     };
   } // namespace Solver
 } // namespace pbx

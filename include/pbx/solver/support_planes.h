@@ -1,6 +1,7 @@
 #ifndef pbx_solver_support_planes_h
 #define pbx_solver_support_planes_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/mesh/flat_mesh.h>
 
 #include <array>
@@ -75,6 +76,14 @@ namespace pbx
       /** The same for the anvil (N/m, up positive). */
       double
       anvil_mean_force() const;
+
+      /** Write the state that the steps change (checkpoints). */
+      void
+      save(Checkpoint::Writer &writer) const;
+
+      /** Read it back into a SupportPlanes set up for the same scene. */
+      void
+      load(Checkpoint::Reader &reader);
 
     private:
       /** The sums over the window of the impactor's and the anvil's

@@ -1,6 +1,7 @@
 #ifndef pbx_solver_time_stepping_h
 #define pbx_solver_time_stepping_h
 
+#include <pbx/base/checkpoint.h>
 #include <pbx/cohesive/bilinear_law.h>
 #include <pbx/cohesive/cohesive_forces.h>
 #include <pbx/material/bulk_forces.h>
@@ -297,6 +298,14 @@ namespace pbx
       {
         return stats;
       }
+
+      /** Write the state that the steps change (checkpoints). */
+      void
+      save(Checkpoint::Writer &writer) const;
+
+      /** Read it back into a TimeStepping set up for the same scene. */
+      void
+      load(Checkpoint::Reader &reader);
 
     private:
       /** Internal forces at the current displacement (into f), the bulk
