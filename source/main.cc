@@ -82,6 +82,16 @@ main(int argc, char **argv)
           stage = "reading the checkpoint " + file;
           const pbx::Checkpoint::Info info =
             pbx::Checkpoint::read_info(file, MPI_COMM_WORLD);
+          const unsigned int n =
+            dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+          AssertThrow(info.n_processes == n,
+                      dealii::ExcMessage(
+                        "It was written by " +
+                        std::to_string(info.n_processes) +
+                        (info.n_processes == 1 ? " process" : " processes") +
+                        "; resume it on as many (mpirun -np " +
+                        std::to_string(info.n_processes) + "), not " +
+                        std::to_string(n) + "."));
           std::istringstream input(info.parameters);
           prm.parse_input(input, file);
           prm.enter_subsection("Output");

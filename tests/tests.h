@@ -8,8 +8,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace pbx_tests
@@ -19,6 +21,16 @@ namespace pbx_tests
   {
     static int n = 0;
     return n;
+  }
+
+  /** The bytes of the file @p name ("" if it cannot be read). */
+  inline std::string
+  text_of(const std::string &name)
+  {
+    std::ifstream      in(name, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
   }
 
   /** Print "name: OK" or "name: FAILED (...)"; count the failures. */

@@ -388,17 +388,15 @@ namespace pbx
         Handle data(session.check(H5Dopen2(group, "data", H5P_DEFAULT),
                                   "data are missing"),
                     H5Dclose);
-        std::vector<unsigned int> index(3 * n_processes, 0u);
-        if (length_of(session, index_set) != index.size())
+        // The length first: a damaged count must not allocate.
+        const bool index_fits =
+          length_of(session, index_set) == 3 * hsize_t(n_processes);
+        if (!index_fits)
           session
             .check(-1, ("the index of part <" + name + "> is damaged").c_str());
-        else
-          transfer_words(session,
-                         index_set,
-                         0,
-                         index.size(),
-                         index.data(),
-                         true);
+        std::vector<unsigned int> index(index_fits ? 3 * n_processes : 0, 0u);
+        transfer_words(session, index_set, 0, index.size(), index.data(), true);
+        index.resize(3 * n_processes, 0u);
         const PartLayout layout(index);
         if (length_of(session, data) != layout.total_words)
           session.check(-1, ("part <" + name + "> is damaged").c_str());
@@ -440,6 +438,16 @@ namespace pbx
           refuse(file, problem);
       }
 
+      /** Whether a process has failed so far (collective): after a file is
+       * created or opened, so that no process goes on into collective calls
+       * the others skip. */
+      bool
+      any_failed(const Session &session, const MPI_Comm comm)
+      {
+        return dealii::Utilities::MPI::logical_or(!session.problem.empty(),
+                                                  comm);
+      }
+
       /** Throw @p session's problem on every process if any has one. */
       void
       agree(const Session &session, const std::string &file, MPI_Comm comm)
@@ -466,7 +474,8 @@ namespace pbx
           read_attribute<unsigned int>(session, h5, "n_processes");
         info.time = read_attribute<double>(session, h5, "time");
         info.step = read_attribute<unsigned int>(session, h5, "step");
-        if (!session.problem.empty() || info.n_processes == 0)
+        if (!session.problem.empty() || info.n_processes == 0 ||
+            info.n_processes > (1u << 24))
           {
             session.check(-1, "its attributes are damaged");
             return info;
@@ -521,63 +530,65 @@ namespace pbx
                                           fapl),
                                 "cannot create the file"),
                   H5Fclose);
-        write_attribute(session, h5, "version", info.version);
-        write_attribute(session, h5, "n_processes", n);
-        write_attribute(session, h5, "time", info.time);
-        write_attribute(session, h5, "step", info.step);
-        for (const Writer *w : std::array<const Writer *, 2>{{&head, &writer}})
-          for (const auto &[name, bytes] : w->get_parts())
-            {
-              AssertThrow(bytes.size() < (1ull << 32),
-                          dealii::ExcMessage(
-                            "Checkpoint part <" + name +
-                            "> is larger than 4 GB on one process."));
-              const std::uint64_t               h    = hash_of(bytes);
-              const std::array<unsigned int, 3> mine = {
-                {static_cast<unsigned int>(bytes.size()),
-                 static_cast<unsigned int>(h),
-                 static_cast<unsigned int>(h >> 32)}};
-              std::vector<unsigned int> index(3 * n);
-              const int                 ierr = MPI_Allgather(mine.data(),
-                                             3,
-                                             MPI_UNSIGNED,
-                                             index.data(),
-                                             3,
-                                             MPI_UNSIGNED,
-                                             comm);
-              AssertThrowMPI(ierr);
-              const PartLayout layout(index);
+        if (!any_failed(session, comm))
+          {
+            write_attribute(session, h5, "version", info.version);
+            write_attribute(session, h5, "n_processes", n);
+            write_attribute(session, h5, "time", info.time);
+            write_attribute(session, h5, "step", info.step);
+            for (const Writer *w :
+                 std::array<const Writer *, 2>{{&head, &writer}})
+              for (const auto &[name, bytes] : w->get_parts())
+                {
+                  if (bytes.size() >= (1ull << 32))
+                    session.check(-1,
+                                  "a part is larger than 4 GB on one process");
+                  const std::uint64_t               h    = hash_of(bytes);
+                  const std::array<unsigned int, 3> mine = {
+                    {static_cast<unsigned int>(bytes.size()),
+                     static_cast<unsigned int>(h),
+                     static_cast<unsigned int>(h >> 32)}};
+                  std::vector<unsigned int> index(3 * n);
+                  const int                 ierr = MPI_Allgather(mine.data(),
+                                                 3,
+                                                 MPI_UNSIGNED,
+                                                 index.data(),
+                                                 3,
+                                                 MPI_UNSIGNED,
+                                                 comm);
+                  AssertThrowMPI(ierr);
+                  const PartLayout layout(index);
 
-              Handle group(session.check(H5Gcreate2(h5,
-                                                    name.c_str(),
-                                                    H5P_DEFAULT,
-                                                    H5P_DEFAULT,
-                                                    H5P_DEFAULT),
-                                         "creating a group"),
-                           H5Gclose);
-              Handle index_set(create_words(session, group, "index", 3 * n),
-                               H5Dclose);
-              transfer_words(session,
-                             index_set,
-                             0,
-                             rank == 0 ? index.size() : 0,
-                             index.data(),
-                             false);
-              Handle data(
-                create_words(session, group, "data", layout.total_words),
-                H5Dclose);
-              std::vector<unsigned int> words((bytes.size() + 3) / 4, 0u);
-              if (!bytes.empty())
-                std::memcpy(words.data(), bytes.data(), bytes.size());
-              transfer_words(session,
-                             data,
-                             layout.first_word[rank],
-                             words.size(),
-                             words.data(),
-                             false);
-            }
-        if (h5 >= 0)
-          session.check(H5Fflush(h5, H5F_SCOPE_GLOBAL), "flushing", 0);
+                  Handle group(session.check(H5Gcreate2(h5,
+                                                        name.c_str(),
+                                                        H5P_DEFAULT,
+                                                        H5P_DEFAULT,
+                                                        H5P_DEFAULT),
+                                             "creating a group"),
+                               H5Gclose);
+                  Handle index_set(create_words(session, group, "index", 3 * n),
+                                   H5Dclose);
+                  transfer_words(session,
+                                 index_set,
+                                 0,
+                                 rank == 0 ? index.size() : 0,
+                                 index.data(),
+                                 false);
+                  Handle data(
+                    create_words(session, group, "data", layout.total_words),
+                    H5Dclose);
+                  std::vector<unsigned int> words((bytes.size() + 3) / 4, 0u);
+                  if (!bytes.empty())
+                    std::memcpy(words.data(), bytes.data(), bytes.size());
+                  transfer_words(session,
+                                 data,
+                                 layout.first_word[rank],
+                                 words.size(),
+                                 words.data(),
+                                 false);
+                }
+            session.check(H5Fflush(h5, H5F_SCOPE_GLOBAL), "flushing", 0);
+          }
       }
       const unsigned int failed =
         dealii::Utilities::MPI::max(session.problem.empty() ? 0u : rank + 1,
@@ -609,7 +620,8 @@ namespace pbx
         Handle h5(session.check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl),
                                 "cannot open it"),
                   H5Fclose);
-        info = read_head(session, h5);
+        if (!any_failed(session, comm))
+          info = read_head(session, h5);
       }
       agree(session, file, comm);
       if (info.version != format_version)
@@ -628,7 +640,8 @@ namespace pbx
       if (info.n_processes != n)
         refuse(file,
                "written by " + std::to_string(info.n_processes) +
-                 " processes; resume it on as many (mpirun -np " +
+                 (info.n_processes == 1 ? " process" : " processes") +
+                 "; resume it on as many (mpirun -np " +
                  std::to_string(info.n_processes) +
                  "): the partition of the mesh depends on the number");
       const unsigned int rank = this_mpi_process(comm);
@@ -639,21 +652,24 @@ namespace pbx
         Handle h5(session.check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl),
                                 "cannot open it"),
                   H5Fclose);
-        // The names of the parts, in the order they were written.
-        const std::vector<char> names_bytes =
-          read_part(session, h5, "parts", 0, n);
-        std::vector<std::string> part_names;
-        if (session.problem.empty())
+        if (!any_failed(session, comm))
           {
-            Reader names({{"parts", names_bytes}});
-            names.part("parts");
-            names.get(part_names);
-            names.finish();
+            // The names of the parts, in the order they were written.
+            const std::vector<char> names_bytes =
+              read_part(session, h5, "parts", 0, n);
+            std::vector<std::string> part_names;
+            if (session.problem.empty())
+              {
+                Reader names({{"parts", names_bytes}});
+                names.part("parts");
+                names.get(part_names);
+                names.finish();
+              }
+            // Every process reads as many parts (collective calls).
+            part_names = dealii::Utilities::MPI::broadcast(comm, part_names, 0);
+            for (const std::string &name : part_names)
+              parts.emplace_back(name, read_part(session, h5, name, rank, n));
           }
-        // Every process reads as many parts (collective calls).
-        part_names = dealii::Utilities::MPI::broadcast(comm, part_names, 0);
-        for (const std::string &name : part_names)
-          parts.emplace_back(name, read_part(session, h5, name, rank, n));
       }
       agree(session, file, comm);
       return Reader(std::move(parts));

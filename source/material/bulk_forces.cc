@@ -116,28 +116,14 @@ namespace pbx
     void
     BulkForces::save(Checkpoint::Writer &writer) const
     {
-      for (const auto *values : {&F,
-                                 &F_old,
-                                 &P,
-                                 &temperature,
-                                 &history,
-                                 &stored_energy,
-                                 &dissipation,
-                                 &dissipated})
+      for (const auto *values : state_arrays(*this))
         writer.put(*values);
     }
 
     void
     BulkForces::load(Checkpoint::Reader &reader)
     {
-      for (auto *values : {&F,
-                           &F_old,
-                           &P,
-                           &temperature,
-                           &history,
-                           &stored_energy,
-                           &dissipation,
-                           &dissipated})
+      for (auto *values : state_arrays(*this))
         reader.get_same_size(*values);
     }
   } // namespace Material

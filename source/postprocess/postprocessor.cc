@@ -50,14 +50,21 @@ namespace pbx
       std::string problem;
       if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
         {
-          std::size_t size;
-          reader.get(size);
+          std::size_t size = 0;
+          try
+            {
+              reader.get(size);
+            }
+          catch (const std::exception &e)
+            {
+              problem = e.what();
+            }
           std::error_code   ec;
           const std::size_t now = std::filesystem::file_size(path, ec);
-          if (ec || now < size)
+          if (problem.empty() && (ec || now < size))
             problem = "it is shorter than when the checkpoint was written (" +
                       std::to_string(size) + " bytes): it cannot be resumed";
-          else
+          if (problem.empty())
             std::filesystem::resize_file(path, size, ec);
           if (problem.empty() && ec)
             problem = ec.message();

@@ -3,6 +3,7 @@
 // the set-up report.
 
 #include <pbx/base/output_format.h>
+#include <pbx/base/parameter_file.h>
 #include <pbx/cohesive/zone_criteria.h>
 #include <pbx/microstructure/statistics.h>
 #include <pbx/solver/simulation.h>
@@ -302,32 +303,80 @@ namespace pbx
       Checkpoint::write(checkpoint_file(), writer, info, comm);
     }
 
+    namespace
+    {
+      /**
+       * Call @p load, which reads this process's parts, on every process;
+       * what it throws on one is thrown on all, with that process's message
+       * (a checkpoint that does not fit fails on the process whose part does
+       * not, and the others must not wait for it in a collective call).
+       */
+      template <typename Load>
+      void
+      load_on_every_process(const Load &load, const MPI_Comm comm)
+      {
+        std::string problem;
+        try
+          {
+            load();
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            problem = message_of(e);
+          }
+        catch (const std::exception &e)
+          {
+            problem = e.what();
+          }
+        const unsigned int failed = dealii::Utilities::MPI::max(
+          problem.empty() ? 0u :
+                            dealii::Utilities::MPI::this_mpi_process(comm) + 1,
+          comm);
+        if (failed != 0)
+          AssertThrow(
+            false,
+            dealii::ExcMessage(
+              dealii::Utilities::MPI::broadcast(comm, problem, failed - 1)));
+      }
+    } // namespace
+
     void
     Simulation::load_checkpoint()
     {
       Checkpoint::Reader reader = Checkpoint::read(checkpoint_file(), comm);
-      reader.part("time stepping");
-      stepping.load(reader);
-      reader.part("bulk");
-      bulk_forces.load(reader);
-      reader.part("cohesive faces");
-      cohesive_forces.load(reader);
-      reader.part("contact");
-      if (contact)
-        contact->load(reader);
-      reader.part("heat");
-      if (heat)
-        heat->load(reader);
-      reader.part("run");
-      reader.get(energy_local);
-      reader.get(history_points);
-      reader.get(schedule);
+      // The models first, all of them local; the postprocessors cut their
+      // files back only when every process has its state.
+      load_on_every_process(
+        [&] {
+          reader.part("time stepping");
+          stepping.load(reader);
+          reader.part("bulk");
+          bulk_forces.load(reader);
+          reader.part("cohesive faces");
+          cohesive_forces.load(reader);
+          reader.part("contact");
+          if (contact)
+            contact->load(reader);
+          reader.part("heat");
+          if (heat)
+            heat->load(reader);
+          reader.part("run");
+          reader.get(energy_local);
+          reader.get(history_points);
+          reader.get(schedule);
+        },
+        comm);
       for (unsigned int i = 0; i < postprocessors.size(); ++i)
-        {
-          reader.part("postprocessor " + postprocessor_names[i]);
-          postprocessors[i]->load(*this, reader);
-        }
-      reader.finish();
+        load_on_every_process(
+          [&] {
+            reader.part("postprocessor " + postprocessor_names[i]);
+            postprocessors[i]->load(*this, reader);
+            if (i + 1 == postprocessors.size())
+              reader.finish();
+          },
+          comm);
+      if (postprocessors.empty())
+        load_on_every_process([&] { reader.finish(); }, comm);
     }
 
     // ---------------------------------------------------------------------
@@ -354,6 +403,7 @@ namespace pbx
             // A checkpoint of an earlier run in this folder is not this
             // run's.
             std::filesystem::remove(checkpoint_file());
+            std::filesystem::remove(checkpoint_file() + ".tmp");
           }
         catch (const std::exception &e)
           {
@@ -484,7 +534,16 @@ namespace pbx
                     }
                 }
               if (checkpoint_due)
-                write_checkpoint();
+                try
+                  {
+                    write_checkpoint();
+                  }
+                catch (const dealii::ExceptionBase &e)
+                  {
+                    // Thrown on every process alike; the run goes on.
+                    pcout << "\nWarning: no checkpoint at t = "
+                          << stepping.time() << " s: " << message_of(e) << "\n";
+                  }
               if (interrupted)
                 break;
             }
@@ -527,6 +586,9 @@ namespace pbx
                 << output_directory << "/.";
           AssertThrow(false, dealii::ExcMessage(stop_reason + where.str()));
         }
+      // A finished run has nothing to resume.
+      if (!interrupted && root)
+        std::filesystem::remove(checkpoint_file());
       if (!test_mode)
         pcout << "results in " << output_directory << "/\n";
     }

@@ -72,20 +72,12 @@ namespace
 
   PBX_REGISTER_POSTPROCESSOR(Stopper, "test stopper", "sends a SIGTERM")
 
-  std::string
-  text_of(const std::string &name)
-  {
-    std::ifstream      in(name, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
 
   /** The file without the date line deal.II writes into its records. */
   std::string
   without_date(const std::string &name)
   {
-    std::istringstream in(text_of(name));
+    std::istringstream in(pbx_tests::text_of(name));
     std::string        line, result;
     while (std::getline(in, line))
       if (line.rfind("#This file was generated", 0) != 0)
@@ -188,8 +180,15 @@ main(int argc, char **argv)
     rebuilds_at_stop = s->get_contact()->statistics().rebuilds;
   }
   // A kill -9 while a checkpoint was being written leaves a part of one.
+  // (A copy of the checkpoint for the refusals below: a run that ends
+  // removes its checkpoint.)
   if (root)
-    std::ofstream("cp_resumed/checkpoint.h5.tmp") << "partial";
+    {
+      std::ofstream("cp_resumed/checkpoint.h5.tmp") << "partial";
+      std::filesystem::create_directories("cp_damaged");
+      std::filesystem::copy_file("cp_resumed/checkpoint.h5",
+                                 "cp_damaged/whole.h5");
+    }
   MPI_Barrier(comm);
   const pbx::Checkpoint::Info info =
     pbx::Checkpoint::read_info("cp_resumed/checkpoint.h5", comm);
@@ -233,10 +232,13 @@ main(int argc, char **argv)
     }
 
   // A damaged checkpoint: the file cut short.
+  MPI_Barrier(comm); // process 0 removes them
+  check(!std::filesystem::exists("cp_resumed/checkpoint.h5") &&
+          !std::filesystem::exists("cp_full/checkpoint.h5"),
+        "a run that ends leaves no checkpoint");
   if (root)
     {
-      std::filesystem::create_directories("cp_damaged");
-      std::string bytes = text_of("cp_resumed/checkpoint.h5");
+      std::string bytes = pbx_tests::text_of("cp_damaged/whole.h5");
       std::ofstream("cp_damaged/checkpoint.h5", std::ios::binary)
         << bytes.substr(0, bytes.size() / 2);
     }
@@ -255,9 +257,8 @@ main(int argc, char **argv)
       // Process 0 alone tries the checkpoint of two.
       std::string message;
       if (root)
-        message = error_of([] {
-          pbx::Checkpoint::read("cp_resumed/checkpoint.h5", MPI_COMM_SELF);
-        });
+        message = error_of(
+          [] { pbx::Checkpoint::read("cp_damaged/whole.h5", MPI_COMM_SELF); });
       std::cout << "on 1 process: " << message << "\n";
     }
   return pbx_tests::n_failures() == 0 ? 0 : 1;

@@ -10,18 +10,6 @@
 #include "../simulation_helper.h"
 #include "../tests.h"
 
-namespace
-{
-  std::string
-  text_of(const std::string &name)
-  {
-    std::ifstream      in(name, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-} // namespace
-
 int
 main(int argc, char **argv)
 {
@@ -72,14 +60,15 @@ main(int argc, char **argv)
         {
           bool hdf5_files = true;
           for (const std::string n : {"0000", "0001", "0002"})
-            hdf5_files =
-              hdf5_files && text_of(folder + "/solution_" + n + ".h5")
-                                .compare(0, 8, "\x89HDF\r\n\x1a\n") == 0;
+            hdf5_files = hdf5_files &&
+                         pbx_tests::text_of(folder + "/solution_" + n + ".h5")
+                             .compare(0, 8, "\x89HDF\r\n\x1a\n") == 0;
           check(hdf5_files, "hdf5: three outputs, each an HDF5 file");
           check(!exists("solution_0000.1.vtu") && !exists("solution.pvd") &&
                   !exists("solution_0000.0.vtu"),
                 "hdf5: one file per output for all processes, no VTU");
-          const std::string xdmf = text_of(folder + "/solution.xdmf");
+          const std::string xdmf =
+            pbx_tests::text_of(folder + "/solution.xdmf");
           check(xdmf.find("solution_0002.h5:/nodes") != std::string::npos &&
                   xdmf.find("TopologyType=\"Triangle\" "
                             "NumberOfElements=\"400\"") != std::string::npos &&

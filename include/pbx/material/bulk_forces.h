@@ -176,6 +176,22 @@ namespace pbx
       load(Checkpoint::Reader &reader);
 
     private:
+      /** The arrays the steps change, for save() and load() (const with a
+       * const @p self). */
+      template <typename Self>
+      static auto
+      state_arrays(Self &self)
+      {
+        return std::array<decltype(&self.F), 8>{{&self.F,
+                                                 &self.F_old,
+                                                 &self.P,
+                                                 &self.temperature,
+                                                 &self.history,
+                                                 &self.stored_energy,
+                                                 &self.dissipation,
+                                                 &self.dissipated}};
+      }
+
       std::array<const BulkLaw *, 2> laws = {{nullptr, nullptr}};
       std::vector<double>            F, F_old, P; // 4 per cell
       std::vector<double>            temperature;
