@@ -113,6 +113,17 @@ namespace pbx
 #endif
     }
 
+    std::string
+    first_problem(const std::string &local, const MPI_Comm comm)
+    {
+      const unsigned int first = dealii::Utilities::MPI::max(
+        local.empty() ? 0u : dealii::Utilities::MPI::this_mpi_process(comm) + 1,
+        comm);
+      return first == 0 ?
+               std::string() :
+               dealii::Utilities::MPI::broadcast(comm, local, first - 1);
+    }
+
 #ifdef DEAL_II_WITH_HDF5
     namespace
     {
@@ -124,9 +135,9 @@ namespace pbx
        * closed by their destructors (the deal.II wrappers abort the program
        * when an exception passes an open file, and check their calls in
        * debug builds only). A failed call marks the session; the caller
-       * goes on with the collective calls and asks failed() at the end, so
-       * that every process fails alike. The library's own error printing is
-       * off meanwhile.
+       * goes on with the collective calls and asks first_problem() at the
+       * end, so that every process fails alike. The library's own error
+       * printing is off meanwhile.
        */
       class Session
       {
@@ -171,20 +182,14 @@ namespace pbx
           herr_t (*close)(hid_t);
         };
 
-        /** @p id, marking a failure if it is one. */
+        /** @p id (an object or a status), marking a failure if it is
+         * one. */
         hid_t
-        check(const hid_t id, const char *what)
+        check(const hid_t id, const std::string &what)
         {
           if (id < 0 && problem.empty())
             problem = what;
           return id;
-        }
-
-        void
-        check(const herr_t status, const std::string &what, int)
-        {
-          if (status < 0 && problem.empty())
-            problem = what;
         }
 
         std::string problem;
@@ -203,8 +208,7 @@ namespace pbx
         const hid_t fapl =
           session.check(H5Pcreate(H5P_FILE_ACCESS), "file access list");
         session.check(H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL),
-                      "MPI-IO access",
-                      0);
+                      "MPI-IO access");
         return fapl;
       }
 
@@ -215,8 +219,7 @@ namespace pbx
         const hid_t dxpl =
           session.check(H5Pcreate(H5P_DATASET_XFER), "transfer list");
         session.check(H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE),
-                      "collective transfer",
-                      0);
+                      "collective transfer");
         return dxpl;
       }
 
@@ -243,8 +246,7 @@ namespace pbx
                                        "attribute"),
                          H5Aclose);
         session.check(H5Awrite(attribute, native_type<T>(), &value),
-                      std::string("attribute ") + name,
-                      0);
+                      std::string("attribute ") + name);
       }
 
       template <typename T>
@@ -256,8 +258,7 @@ namespace pbx
                                        "an attribute is missing"),
                          H5Aclose);
         session.check(H5Aread(attribute, native_type<T>(), &value),
-                      std::string("attribute ") + name,
-                      0);
+                      std::string("attribute ") + name);
         return value;
       }
 
@@ -282,8 +283,8 @@ namespace pbx
                             H5Sclose);
         if (count == 0)
           {
-            session.check(H5Sselect_none(file_space), "selection", 0);
-            session.check(H5Sselect_none(memory_space), "selection", 0);
+            session.check(H5Sselect_none(file_space), "selection");
+            session.check(H5Sselect_none(memory_space), "selection");
           }
         else
           session.check(H5Sselect_hyperslab(file_space,
@@ -292,8 +293,7 @@ namespace pbx
                                             nullptr,
                                             &count,
                                             nullptr),
-                        "selection",
-                        0);
+                        "selection");
         Handle        dxpl(collective_transfer(session), H5Pclose);
         unsigned int  dummy = 0;
         unsigned int *data  = count == 0 ? &dummy : words;
@@ -304,8 +304,7 @@ namespace pbx
                                 file_space,
                                 dxpl,
                                 data),
-                        "reading data",
-                        0);
+                        "reading data");
         else
           session.check(H5Dwrite(dataset,
                                  H5T_NATIVE_UINT,
@@ -313,8 +312,7 @@ namespace pbx
                                  file_space,
                                  dxpl,
                                  data),
-                        "writing data",
-                        0);
+                        "writing data");
       }
 
       /** A one-dimensional dataset of @p n words. */
@@ -392,14 +390,13 @@ namespace pbx
         const bool index_fits =
           length_of(session, index_set) == 3 * hsize_t(n_processes);
         if (!index_fits)
-          session
-            .check(-1, ("the index of part <" + name + "> is damaged").c_str());
+          session.check(-1, "the index of part <" + name + "> is damaged");
         std::vector<unsigned int> index(index_fits ? 3 * n_processes : 0, 0u);
         transfer_words(session, index_set, 0, index.size(), index.data(), true);
         index.resize(3 * n_processes, 0u);
         const PartLayout layout(index);
         if (length_of(session, data) != layout.total_words)
-          session.check(-1, ("part <" + name + "> is damaged").c_str());
+          session.check(-1, "part <" + name + "> is damaged");
         const hsize_t first = layout.first_word[process];
         const hsize_t count =
           session.problem.empty() ? layout.first_word[process + 1] - first : 0;
@@ -413,9 +410,9 @@ namespace pbx
         const std::uint64_t h = hash_of(bytes);
         if (layout.index[3 * process + 1] != static_cast<unsigned int>(h) ||
             layout.index[3 * process + 2] != static_cast<unsigned int>(h >> 32))
-          session.check(
-            -1,
-            ("part <" + name + "> is damaged (its checksum differs)").c_str());
+          session.check(-1,
+                        "part <" + name +
+                          "> is damaged (its checksum differs)");
         return bytes;
       }
 
@@ -452,16 +449,9 @@ namespace pbx
       void
       agree(const Session &session, const std::string &file, MPI_Comm comm)
       {
-        const unsigned int failed =
-          dealii::Utilities::MPI::max(session.problem.empty() ?
-                                        0u :
-                                        this_mpi_process(comm) + 1,
-                                      comm);
-        if (failed == 0)
-          return;
-        const std::string problem =
-          broadcast(comm, session.problem, failed - 1);
-        refuse(file, problem + " (damaged or cut short?)");
+        const std::string problem = first_problem(session.problem, comm);
+        if (!problem.empty())
+          refuse(file, problem + " (damaged or cut short?)");
       }
 
       /** The root attributes and the parameters of @p file open as @p h5. */
@@ -587,15 +577,10 @@ namespace pbx
                                  words.data(),
                                  false);
                 }
-            session.check(H5Fflush(h5, H5F_SCOPE_GLOBAL), "flushing", 0);
+            session.check(H5Fflush(h5, H5F_SCOPE_GLOBAL), "flushing");
           }
       }
-      const unsigned int failed =
-        dealii::Utilities::MPI::max(session.problem.empty() ? 0u : rank + 1,
-                                    comm);
-      std::string problem = failed == 0 ?
-                              std::string() :
-                              broadcast(comm, session.problem, failed - 1);
+      std::string problem = first_problem(session.problem, comm);
       // Whole on disk before it replaces the previous one.
       if (problem.empty() && rank == 0)
         {

@@ -1054,6 +1054,9 @@ namespace pbx
     void
     ContactSurfaces::serialize_members(const Archive &archive, Surfaces &s)
     {
+      // Not the step's scratch, which correct() makes afresh: the
+      // constraints, the slot copies of u, v and the impulses (gather_slots()),
+      // the step's ledger and heat.
       archive(s.pending);
       archive(s.face_index);
       archive(s.pair_dofs);
@@ -1075,19 +1078,10 @@ namespace pbx
       archive(s.tracked_reference);
       archive(s.tracked_index);
       archive(s.n_rebuilds);
-      archive(s.constraints);
       archive(s.touched);
       archive(s.touched_slot);
       archive(s.prescribed_slots);
-      archive(s.slot_velocity);
-      archive(s.slot_position);
       archive(s.slot_inverse_mass);
-      archive(s.slot_impulse);
-      archive(s.slot_old_velocity);
-      archive(s.ledger.friction.work);
-      archive(s.ledger.normal_loss);
-      archive(s.ledger.boundary_impulses);
-      archive(s.node_heat);
       archive(s.n_closed_pairs);
       archive(s.n_active_slaves);
       archive(s.n_closed_slaves);

@@ -328,15 +328,8 @@ namespace pbx
           {
             problem = e.what();
           }
-        const unsigned int failed = dealii::Utilities::MPI::max(
-          problem.empty() ? 0u :
-                            dealii::Utilities::MPI::this_mpi_process(comm) + 1,
-          comm);
-        if (failed != 0)
-          AssertThrow(
-            false,
-            dealii::ExcMessage(
-              dealii::Utilities::MPI::broadcast(comm, problem, failed - 1)));
+        problem = Checkpoint::first_problem(problem, comm);
+        AssertThrow(problem.empty(), dealii::ExcMessage(problem));
       }
     } // namespace
 
@@ -430,14 +423,7 @@ namespace pbx
     void
     Simulation::resume()
     {
-      std::string problem;
-      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0 &&
-          access(output_directory.c_str(), W_OK | X_OK) != 0)
-        problem = "cannot write into it";
-      problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
-      AssertThrow(problem.empty(),
-                  dealii::ExcMessage("Output/Directory = " + output_directory +
-                                     ": " + problem));
+      // (The constructor has checked that the folder can be written into.)
       load_checkpoint();
       loop_start_wall = wall_clock();
       pcout << "Resuming at t = " << stepping.time() << " s, step "

@@ -499,9 +499,8 @@ namespace pbx
       writer.put_local_elements(current_u);
       writer.put_local_elements(current_v);
       writer.put_local_elements(current_f);
+      // (contact_scratch is zero between steps)
       writer.put(model.contact != nullptr);
-      if (model.contact)
-        writer.put_local_elements(contact_scratch);
       supports.save(writer);
       writer.put(top_reaction);
       writer.put(contact_active);
@@ -523,8 +522,6 @@ namespace pbx
       reader.get(with_contact);
       if (with_contact != (model.contact != nullptr))
         reader.mismatch("contact is on in one and off in the other");
-      if (model.contact)
-        reader.get_local_elements(contact_scratch);
       supports.load(reader);
       reader.get_same_size(top_reaction);
       reader.get(contact_active);

@@ -301,6 +301,15 @@ namespace pbx
     Reader
     read(const std::string &file, const MPI_Comm comm);
 
+    /**
+     * The problem @p local of the first process that has one, on every
+     * process ("" when none has): so that a failure on one process is
+     * thrown on all, and none waits for the others in a collective call.
+     * Collective.
+     */
+    std::string
+    first_problem(const std::string &local, const MPI_Comm comm);
+
     /** Whether this deal.II can write checkpoints (it has HDF5). */
     bool
     available();
