@@ -12,7 +12,8 @@ add_test(NAME doc/parameters_reference
   COMMAND sh -c "$<TARGET_FILE:pbx-cfem> --print-parameters | diff -u ${CMAKE_SOURCE_DIR}/doc/parameters.prm -")
 
 # Every shipped scene is a valid parameter file.
-file(GLOB _scenes RELATIVE ${CMAKE_SOURCE_DIR}/prm ${CMAKE_SOURCE_DIR}/prm/*.prm)
+file(GLOB _scenes RELATIVE ${CMAKE_SOURCE_DIR}/prm ${CMAKE_SOURCE_DIR}/prm/*.prm
+  ${CMAKE_SOURCE_DIR}/prm/verify/*.prm)
 foreach(_scene ${_scenes})
   add_test(NAME prm/validate/${_scene}
     COMMAND pbx-cfem --validate ${CMAKE_SOURCE_DIR}/prm/${_scene})
@@ -23,3 +24,14 @@ endforeach()
 add_test(NAME app/checkpoint_kill
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_kill.sh
           $<TARGET_FILE:pbx-cfem> ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_kill)
+
+# contrib/verify on its cheaper cases without their finest levels: the
+# observed orders (Prony update under sinusoidal loading 2, frictional work
+# 1, heat kernel 2), the exact cases (fracture energy = Phi0 x crack
+# length, Prony relaxation and constant rate) and the bounds (wave speed
+# against the closed form with the faces' compliance, ledger closure and
+# the stress-strain curve against the step) are checked (--check).
+add_test(NAME contrib/verify_quick
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/contrib/verify --build ${CMAKE_BINARY_DIR}
+          --quick --check --no-doc --out ${CMAKE_CURRENT_BINARY_DIR}/verify_quick
+          --only wave_hmx,prony_relaxation,prony_constant_rate,prony_sinusoid,fracture_mode_I,fracture_mixed_mode,friction_work,heat_kernel,time_step)
