@@ -296,33 +296,33 @@ namespace
   }
 
   /**
-   * Pure shear at the constant log-strain rate 1e3 1/s with uniform steps
-   * dt to 10 us: tau_xx = 2 rate [G_inf t + sum G_i T_i (1 - exp(-t/T_i))].
-   * Exact for a constant rate: round-off at every dt.
+   * Drive a binder point of the 22-term law at 296 K in pure shear with the
+   * log strain @p e(t) over @p n uniform steps @p dt; the error is the
+   * largest |tau_xx - exact| over the steps relative to the largest exact
+   * value, with the branches' convolutions from @p h_i(t, T_i).
    */
   Result
-  prony_constant_rate(const double dt, const std::string &)
+  pure_shear(const double                                 dt,
+             const unsigned int                           n,
+             const std::function<double(double)>         &e,
+             const std::function<double(double, double)> &h_i)
   {
     const auto    law_ptr = viscoelastic_tests::make_law();
     const auto   &law     = dynamic_cast<const Viscoelastic &>(*law_ptr);
-    const double  T = 296., rate = 1e3, t_end = 1e-5;
+    const double  T       = 296.;
     MaterialPoint point(law, T);
     double        worst = 0, scale = 0;
-    std::vector<std::pair<double, double>> values;
-    const unsigned int n = static_cast<unsigned int>(std::round(t_end / dt));
     for (unsigned int k = 1; k <= n; ++k)
       {
-        const double e    = rate * k * dt;
-        const double F[4] = {std::exp(e), 0, 0, std::exp(-e)};
+        const double t    = k * dt;
+        const double F[4] = {std::exp(e(t)), 0, 0, std::exp(-e(t))};
         point.step(dt, F);
         double tau[4];
         point.kirchhoff(tau);
-        const double t     = k * dt;
-        const double exact = branch_sum(law, T, e, [&](const double Ti) {
-          return rate * Ti * -std::expm1(-t / Ti);
-        });
-        worst              = std::max(worst, std::abs(tau[0] - exact));
-        scale              = std::max(scale, std::abs(exact));
+        const double exact =
+          branch_sum(law, T, e(t), [&](const double Ti) { return h_i(t, Ti); });
+        worst = std::max(worst, std::abs(tau[0] - exact));
+        scale = std::max(scale, std::abs(exact));
       }
     Result r;
     r.resolution = dt;
@@ -332,45 +332,44 @@ namespace
   }
 
   /**
+   * Pure shear at the constant log-strain rate 1e3 1/s to 10 us:
+   * h_i = rate T_i (1 - exp(-t/T_i)). Exact for a constant rate:
+   * round-off at every dt.
+   */
+  Result
+  prony_constant_rate(const double dt, const std::string &)
+  {
+    const double rate = 1e3;
+    return pure_shear(
+      dt,
+      static_cast<unsigned int>(std::round(1e-5 / dt)),
+      [=](const double t) { return rate * t; },
+      [=](const double t, const double Ti) {
+        return rate * Ti * -std::expm1(-t / Ti);
+      });
+  }
+
+  /**
    * Pure shear with the log strain e(t) = e0 sin(w t), e0 = 1e-3, period
-   * 100 ns, two periods with N steps per period. Per branch
-   * h_i = e0 w [a cos wt + w sin wt - a exp(-a t)]/(a^2 + w^2), a = 1/T_i.
-   * The update takes the rate constant over a step: second order in dt.
+   * 100 ns, two periods: h_i = e0 w [a cos wt + w sin wt - a exp(-a t)]/
+   * (a^2 + w^2), a = 1/T_i. The update takes the rate constant over a
+   * step: second order in dt.
    */
   Result
   prony_sinusoid(const double dt, const std::string &)
   {
-    const auto         law_ptr = viscoelastic_tests::make_law();
-    const auto        &law     = dynamic_cast<const Viscoelastic &>(*law_ptr);
-    const double       T = 296., e0 = 1e-3, period = 100e-9;
-    const double       w = 2 * M_PI / period;
-    MaterialPoint      point(law, T);
-    double             worst = 0, scale = 0;
-    const unsigned int n =
-      static_cast<unsigned int>(std::round(2 * period / dt));
-    for (unsigned int k = 1; k <= n; ++k)
-      {
-        const double t    = k * dt;
-        const double e    = e0 * std::sin(w * t);
-        const double F[4] = {std::exp(e), 0, 0, std::exp(-e)};
-        point.step(dt, F);
-        double tau[4];
-        point.kirchhoff(tau);
-        const double exact = branch_sum(law, T, e, [&](const double Ti) {
-          const double a = 1. / Ti;
-          return e0 * w *
-                 (a * std::cos(w * t) + w * std::sin(w * t) -
-                  a * std::exp(-a * t)) /
-                 (a * a + w * w);
-        });
-        worst              = std::max(worst, std::abs(tau[0] - exact));
-        scale              = std::max(scale, std::abs(exact));
-      }
-    Result r;
-    r.resolution = dt;
-    r.error      = worst / scale;
-    r.cost       = n;
-    return r;
+    const double e0 = 1e-3, period = 100e-9, w = 2 * M_PI / period;
+    return pure_shear(
+      dt,
+      static_cast<unsigned int>(std::round(2 * period / dt)),
+      [=](const double t) { return e0 * std::sin(w * t); },
+      [=](const double t, const double Ti) {
+        const double a = 1. / Ti;
+        return e0 * w *
+               (a * std::cos(w * t) + w * std::sin(w * t) -
+                a * std::exp(-a * t)) /
+               (a * a + w * w);
+      });
   }
 
   // -----------------------------------------------------------------------
@@ -554,20 +553,13 @@ namespace
     field.interpolate(
       dealii::ScalarFunctionFromFunctionObject<2>(pulse(s0 * s0)));
     field.advance(s0 * s0 / (2 * alpha));
-    const auto  exact = pulse(2 * s0 * s0);
-    double      d2 = 0, e2 = 0;
-    const auto &C = field.heat_capacity();
-    for (unsigned int i = 0; i < C.locally_owned_size(); ++i)
-      if (C.local_element(i) > 0)
-        {
-          const double e = exact(field.support_point(i)) - T_i;
-          const double d = field.temperature_rise().local_element(i) - e;
-          d2 += C.local_element(i) * d * d;
-          e2 += C.local_element(i) * e * e;
-        }
-    Result r;
+    const auto exact = pulse(2 * s0 * s0);
+    Result     r;
+    r.error =
+      pbx_tests::capacity_weighted_error(field, [&](const dealii::Point<2> &p) {
+        return exact(p) - T_i;
+      });
     r.resolution = L / n;
-    r.error      = std::sqrt(d2 / e2);
     r.cost       = double(field.n_conduction_steps()) * field.n_vertices();
     return r;
   }

@@ -74,22 +74,14 @@ main(int argc, char **argv)
       field.advance(t_end);
       const double heat_after = field.total_heat();
 
-      const Pulse exact(2 * s0 * s0);
-      double      local[2] = {0, 0};
-      const auto &C        = field.heat_capacity();
-      for (unsigned int i = 0; i < C.locally_owned_size(); ++i)
-        if (C.local_element(i) > 0)
-          {
-            const double e = exact.value(field.support_point(i)) - T_i;
-            const double d = field.temperature_rise().local_element(i) - e;
-            local[0] += C.local_element(i) * d * d;
-            local[1] += C.local_element(i) * e * e;
-          }
-      dealii::Utilities::MPI::sum(local, comm, local);
-      const double error = std::sqrt(local[0] / local[1]);
-      const double h     = L / n;
-      const double rate  = errors.empty() ? 0 :
-                                            std::log(errors.back() / error) /
+      const Pulse  exact(2 * s0 * s0);
+      const double error = pbx_tests::capacity_weighted_error(
+        field,
+        [&](const dealii::Point<2> &p) { return exact.value(p) - T_i; },
+        comm);
+      const double h    = L / n;
+      const double rate = errors.empty() ? 0 :
+                                           std::log(errors.back() / error) /
                                              std::log(sizes.back() / h);
       errors.push_back(error);
       sizes.push_back(h);

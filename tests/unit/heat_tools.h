@@ -15,6 +15,7 @@
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_system.h>
 
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -61,6 +62,31 @@ namespace pbx_tests
       dof_handler.clear();
     }
   };
+
+  /**
+   * The relative error of the field's temperature rise against
+   * @p exact_rise(point) at the vertices, in the norm weighted by the heat
+   * capacity (sum C d^2 / sum C e^2)^(1/2), over all processes.
+   */
+  inline double
+  capacity_weighted_error(
+    const pbx::Heat::TemperatureField                     &field,
+    const std::function<double(const dealii::Point<2> &)> &exact_rise,
+    const MPI_Comm comm = MPI_COMM_WORLD)
+  {
+    double      sums[2] = {0, 0};
+    const auto &C       = field.heat_capacity();
+    for (unsigned int i = 0; i < C.locally_owned_size(); ++i)
+      if (C.local_element(i) > 0)
+        {
+          const double e = exact_rise(field.support_point(i));
+          const double d = field.temperature_rise().local_element(i) - e;
+          sums[0] += C.local_element(i) * d * d;
+          sums[1] += C.local_element(i) * e * e;
+        }
+    dealii::Utilities::MPI::sum(sums, comm, sums);
+    return std::sqrt(sums[0] / sums[1]);
+  }
 
   /** Binder (Estane) and grain (HMX) of the paper's Table 1. */
   inline std::array<double, 2>
