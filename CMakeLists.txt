@@ -62,6 +62,14 @@ set(PBX_SOURCES
   source/postprocess/summary.cc
   )
 add_library(pbx-core SHARED ${PBX_SOURCES})
+# The deal.II headers most translation units parse, compiled once.
+if(COMMAND target_precompile_headers)
+  target_precompile_headers(pbx-core PRIVATE
+    <deal.II/base/mpi.h> <deal.II/base/parameter_handler.h>
+    <deal.II/lac/la_parallel_vector.h> <deal.II/dofs/dof_handler.h>
+    <deal.II/distributed/fully_distributed_tria.h> <deal.II/fe/fe_system.h>
+    <deal.II/numerics/data_out.h> <string> <vector>)
+endif()
 target_include_directories(pbx-core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(pbx-core)
 find_package(PNG REQUIRED)

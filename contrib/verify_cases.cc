@@ -24,7 +24,6 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -32,7 +31,6 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
