@@ -41,6 +41,7 @@
 #include "../tests/unit/contact_tools.h"
 #include "../tests/unit/heat_tools.h"
 #include "../tests/unit/viscoelastic_tools.h"
+#include "../tests/unit/wave_tools.h"
 
 namespace
 {
@@ -97,105 +98,25 @@ namespace
   // Plane waves
   // -----------------------------------------------------------------------
 
-  /**
-   * Effective uniaxial-strain modulus of the crossed-triangle mesh with its
-   * intact cohesive surfaces in series. Under a uniform stress every face
-   * opens by sigma n / K (K the normal and tangential initial stiffness,
-   * equal when the two critical separations are), and per square of side h
-   * the faces have sum L n (x) n = h (1 + sqrt 2) I (one horizontal and one
-   * vertical edge, two diagonals of length h sqrt 2): the faces add the
-   * isotropic compliance c = (1 + sqrt 2)/(K h) to the bulk's. With
-   * eps_xx = 0 (periodic sides), M_eff = 1/(S_yy - S_xy^2/S_xx) of the
-   * in-plane compliance S of the plane-strain bulk (Lame lambda, mu) plus c.
-   */
-  double
-  effective_modulus(const double lambda,
-                    const double mu,
-                    const double K,
-                    const double h)
-  {
-    // plane strain: sigma_xx = (lambda + 2 mu) e_xx + lambda e_yy
-    const double a = lambda + 2 * mu, b = lambda, det = a * a - b * b;
-    const double c   = (1 + std::sqrt(2.)) / (K * h);
-    const double Sxx = a / det + c, Sxy = -b / det;
-    return 1. / (Sxx - Sxy * Sxy / Sxx);
-  }
-
-  /**
-   * A compressive ramp of V0 = 1 m/s over 10 ns into a 0.6 mm column of one
-   * phase with periodic sides (uniaxial strain); at 100 ns the mean
-   * displacement gives the wave's speed (below). The exact speed is
-   * sqrt(M_eff/rho) of the bulk (Lame @p lambda, @p mu, density @p rho) with
-   * the faces in series.
-   */
+  /** A plane wave of tests/unit/wave_tools.h as a level's result. */
   Result
-  plane_wave(const double       h,
-             const std::string &phase_text,
-             const double       lambda,
-             const double       mu,
-             const double       rho,
-             const unsigned int face_type)
+  plane_wave_result(const double h, const pbx_tests::PlaneWave &w)
   {
-    const double L = 0.6e-3, V0 = 1.0, ramp = 10e-9, t_end = 100e-9;
-    pbx_tests::SimulationFromText s(
-      "subsection Geometry\n set Side length = 0.6e-3\n set Element size = " +
-      number(h) + "\nend\n" + phase_text +
-      "subsection Cohesive law\n set Eta0 = 1e-5\nend\n"
-      "subsection Contact\n set Enabled = false\nend\n"
-      "subsection Heat\n set Mode = off\nend\n"
-      "subsection Loading\n set Impact velocity = 1\n set Ramp time = 1e-8\n"
-      "end\nsubsection Time\n set End time = 1e-7\nend\n"
-      "subsection Output\n set Test mode = true\nend\n");
-    s->advance_to(t_end);
-    // Every node of the uniform crossed mesh carries the same lumped mass
-    // (a third of a triangle of area h^2/4), so the mean of u_y over the
-    // nodes is the area average. For a wave that has not reached the
-    // bottom, int_0^L u dy = c int_0^t u_top(s) ds
-    //   = c V0 [(t - t_r/2)^2/2 + t_r^2/24]  (t > t_r):
-    // a measure of c from the momentum the wave has taken in, which the
-    // dispersive ripple behind the front does not change.
-    const auto &mesh = s->flat_mesh();
-    const auto &u    = s->get_displacement();
-    double      sum  = 0;
-    for (unsigned int c = 0; c < mesh.n_cells; ++c)
-      for (unsigned int v = 0; v < 3; ++v)
-        sum += u.local_element(mesh.cell_dofs[6 * c + 2 * v + 1]);
-    const double mean_u = std::abs(sum) / (3. * mesh.n_cells);
-    const double t      = s->time();
-    const double speed =
-      L * mean_u /
-      (V0 * (0.5 * (t - ramp / 2) * (t - ramp / 2) + ramp * ramp / 24));
-    const auto &law = s->cohesive_laws().law(face_type).parameters();
-    AssertThrow(std::abs(law.initial_tangential_stiffness() /
-                           law.initial_stiffness() -
-                         1) < 1e-12,
-                dealii::ExcMessage("the closed form needs equal normal and "
-                                   "tangential face stiffness"));
-    const double c_eff = std::sqrt(
-      effective_modulus(lambda, mu, law.initial_stiffness(), h) / rho);
-    const double c_bulk = std::sqrt((lambda + 2 * mu) / rho);
-
     Result r;
     r.resolution = h;
-    r.quantity   = speed;
-    r.error      = std::abs(speed - c_eff) / c_eff;
-    r.cost       = double(mesh.n_cells) * s->step_number();
-    r.extra      = {{"exact", c_eff},
-                    {"bulk_speed", c_bulk},
-                    {"error_vs_bulk", std::abs(speed - c_bulk) / c_bulk}};
+    r.quantity   = w.speed;
+    r.error      = std::abs(w.speed - w.exact) / w.exact;
+    r.cost       = w.cost;
+    r.extra      = {{"exact", w.exact},
+                    {"bulk_speed", w.bulk},
+                    {"error_vs_bulk", std::abs(w.speed - w.bulk) / w.bulk}};
     return r;
   }
 
   Result
   wave_hmx(const double h, const std::string &)
   {
-    const double E = 25.325e9, nu = 0.25, rho = 1580;
-    return plane_wave(h,
-                      "subsection Microstructure\n set Type = uniform\nend\n",
-                      E * nu / ((1 + nu) * (1 - 2 * nu)),
-                      E / (2 * (1 + nu)),
-                      rho,
-                      pbx::Cohesive::grain);
+    return plane_wave_result(h, pbx_tests::plane_wave_in_hmx(h));
   }
 
   /**
@@ -210,18 +131,21 @@ namespace
   {
     const double K = 3.65e9, G_inf = relaxed ? 0.2e9 : 0., G1 = 1e9;
     const double G = relaxed ? G_inf : G_inf + G1, rho = 900;
-    return plane_wave(h,
-                      "subsection Microstructure\n set Type = uniform\n"
-                      " subsection uniform\n  set Phase = binder\n end\nend\n"
-                      "subsection Binder\n subsection viscoelastic\n"
-                      "  set Prony moduli = 1e9\n  set Relaxation times = " +
-                        std::string(relaxed ? "1e-15" : "1e3") +
-                        "\n  set Long-term shear modulus = " + number(G_inf) +
-                        "\n end\nend\n",
-                      K - 2. / 3. * G,
-                      G,
-                      rho,
-                      pbx::Cohesive::matrix);
+    return plane_wave_result(
+      h,
+      pbx_tests::plane_wave(
+        h,
+        "subsection Microstructure\n set Type = uniform\n"
+        " subsection uniform\n  set Phase = binder\n end\nend\n"
+        "subsection Binder\n subsection viscoelastic\n"
+        "  set Prony moduli = 1e9\n  set Relaxation times = " +
+          std::string(relaxed ? "1e-15" : "1e3") +
+          "\n  set Long-term shear modulus = " + number(G_inf) +
+          "\n end\nend\n",
+        K - 2. / 3. * G,
+        G,
+        rho,
+        pbx::Cohesive::matrix));
   }
 
   // -----------------------------------------------------------------------
