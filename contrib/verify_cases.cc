@@ -31,6 +31,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -339,6 +340,12 @@ namespace
       (std::filesystem::temp_directory_path() /
        ("pbx_verify_crack_" + std::to_string(::getpid()) + ".pgm"))
         .string();
+    // removed however the set-up ends
+    const std::unique_ptr<const std::string, void (*)(const std::string *)>
+      remove_image(&image, [](const std::string *file) {
+        std::error_code ignored;
+        std::filesystem::remove(*file, ignored);
+      });
     write_phase_image(image, 480, [mixed](const double x, const double y) {
       return mixed ? y < std::abs(x - 0.5) + 0.25 : y < 0.5;
     });
@@ -367,7 +374,6 @@ namespace
       std::string("confined") +
       "\nend\nsubsection Time\n set End time = 4e-6\nend\n"
       "subsection Output\n set Test mode = true\nend\n");
-    std::filesystem::remove(image);
     s->advance_to(4e-6);
     const auto  &mesh  = s->flat_mesh();
     const auto  &state = s->face_states();
@@ -450,39 +456,12 @@ namespace
   Result
   heat_kernel(const double squares, const std::string &)
   {
-    const double L = 3e-3, s0 = 200e-6, amplitude = 100, T_i = 300;
-    const auto   pulse = [&](const double variance) {
-      return [=](const dealii::Point<2> &p) {
-        const double r2 =
-          (p - dealii::Point<2>(0.5 * L, 0.5 * L)).norm_square();
-        return T_i +
-               amplitude * s0 * s0 / variance * std::exp(-r2 / (2 * variance));
-      };
-    };
-    pbx::Heat::Parameters prm;
-    prm.mode                  = pbx::Heat::Mode::conduction;
-    prm.thermal_step_interval = 0;
-    const double alpha    = prm.conductivity[0] / (pbx_tests::densities()[0] *
-                                                pbx_tests::specific_heats()[0]);
-    const unsigned int  n = static_cast<unsigned int>(squares);
-    pbx_tests::HeatMesh mesh(L, n, false, [](double, double) { return false; });
-    pbx::Heat::TemperatureField field(prm);
-    field.setup(mesh.tria,
-                mesh.flat,
-                pbx_tests::densities(),
-                pbx_tests::specific_heats(),
-                T_i);
-    field.interpolate(
-      dealii::ScalarFunctionFromFunctionObject<2>(pulse(s0 * s0)));
-    field.advance(s0 * s0 / (2 * alpha));
-    const auto exact = pulse(2 * s0 * s0);
-    Result     r;
-    r.error =
-      pbx_tests::capacity_weighted_error(field, [&](const dealii::Point<2> &p) {
-        return exact(p) - T_i;
-      });
-    r.resolution = L / n;
-    r.cost       = double(field.n_conduction_steps()) * field.n_vertices();
+    const unsigned int n   = static_cast<unsigned int>(squares);
+    const auto         run = pbx_tests::conduct_gaussian_pulse(n);
+    Result             r;
+    r.resolution = 3e-3 / n;
+    r.error      = run.error;
+    r.cost       = double(run.sub_steps) * run.vertices;
     return r;
   }
 

@@ -9,6 +9,7 @@
 #include <pbx/mesh/crossed_mesh.h>
 #include <pbx/mesh/flat_mesh.h>
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -99,6 +100,66 @@ namespace pbx_tests
   specific_heats()
   {
     return {{1500., 1254.}};
+  }
+  /** What conduct_gaussian_pulse() measured. */
+  struct GaussianPulse
+  {
+    double       alpha = 0, end_time = 0; //!< m^2/s, s
+    double       error       = 0;         //!< capacity-weighted, relative
+    double       heat_before = 0, heat_after = 0; //!< J/m
+    unsigned int vertices = 0, sub_steps = 0;
+  };
+
+  /**
+   * Conduction alone: a Gaussian pulse of 100 K, s0 = 200 um, in the middle
+   * of a 3 mm binder square of n x n crossed squares at 300 K, conducted
+   * until its variance has doubled, t = s0^2/(2 alpha), alpha = k/(rho c);
+   * the error against the heat kernel
+   *   T(r, t) = T_i + A s0^2/s^2 exp(-r^2/(2 s^2)), s^2 = s0^2 + 2 alpha t
+   * (capacity_weighted_error()). For the unit test heat_gaussian and
+   * contrib/verify.
+   */
+  inline GaussianPulse
+  conduct_gaussian_pulse(const unsigned int n,
+                         const MPI_Comm     comm = MPI_COMM_WORLD)
+  {
+    const double L = 3e-3, s0 = 200e-6, amplitude = 100, T_i = 300;
+    const auto   pulse = [=](const double variance) {
+      return [=](const dealii::Point<2> &p) {
+        const double r2 =
+          (p - dealii::Point<2>(0.5 * L, 0.5 * L)).norm_square();
+        return T_i +
+               amplitude * s0 * s0 / variance * std::exp(-r2 / (2 * variance));
+      };
+    };
+    pbx::Heat::Parameters prm;
+    prm.mode                  = pbx::Heat::Mode::conduction;
+    prm.thermal_step_interval = 0;
+    GaussianPulse result;
+    result.alpha = prm.conductivity[0] / (densities()[0] * specific_heats()[0]);
+    result.end_time = s0 * s0 / (2 * result.alpha);
+
+    HeatMesh mesh(
+      L,
+      n,
+      false,
+      [](double, double) { return false; },
+      comm);
+    pbx::Heat::TemperatureField field(prm);
+    field.setup(mesh.tria, mesh.flat, densities(), specific_heats(), T_i);
+    field.interpolate(
+      dealii::ScalarFunctionFromFunctionObject<2>(pulse(s0 * s0)));
+    result.heat_before = field.total_heat();
+    field.advance(result.end_time);
+    result.heat_after = field.total_heat();
+    const auto exact  = pulse(2 * s0 * s0);
+    result.error      = capacity_weighted_error(
+      field,
+      [&](const dealii::Point<2> &p) { return exact(p) - T_i; },
+      comm);
+    result.vertices  = field.n_vertices();
+    result.sub_steps = field.n_conduction_steps();
+    return result;
   }
 } // namespace pbx_tests
 
