@@ -37,9 +37,10 @@ add_test(NAME contrib/verify_quick
           --only wave_hmx,prony_relaxation,prony_constant_rate,prony_sinusoid,fracture_mode_I,fracture_mixed_mode,friction_work,heat_kernel,time_step)
 
 # A subset of the stability map (doc/stability.md): the base scene, the
-# 1000 m/s impact, a stiff cohesive law with its remedy and the soft binder
-# at 450 K must each be stable or stop cleanly within the residual bound.
+# 1000 m/s impact, a stiff cohesive law (eta0 = 1e-5, unstable before the
+# crossing fix) and the soft binder at 450 K must each be stable or stop
+# cleanly within the residual bound.
 add_test(NAME contrib/stability_ci
   COMMAND python3 ${CMAKE_SOURCE_DIR}/contrib/stability --build ${CMAKE_BINARY_DIR}
           --check --no-doc --jobs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_ci
-          --only base_confined,v1000_unconfined,eta0_0.0001_safety0.4_unconfined,T450K_confined)
+          --only base_confined,v1000_unconfined,eta0_1e-05_confined,T450K_confined)

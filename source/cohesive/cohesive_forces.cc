@@ -10,6 +10,8 @@ namespace pbx
                                const CohesiveLaws   &laws)
     {
       lambda_max.assign(2 * mesh.n_faces, 0);
+      previous_dn.assign(2 * mesh.n_faces, 0);
+      excess_traction.assign(2 * mesh.n_faces, 0);
       failures.clear();
       // A pre-cracked specimen: faces failed at t = 0.
       std::array<double, n_interface_types> initial{};
@@ -53,6 +55,41 @@ namespace pbx
               frame.separation(u, d, pair, dn, dt);
               const double old_state = state[pair];
               law.traction(dn, dt, state[pair], tn, tt);
+              const double law_tn = tn;
+              double      &dn_old = previous_dn[2 * k + pair];
+              double      &excess = excess_traction[2 * k + pair];
+              // The excess of the last evaluation does its second half of
+              // work over this step.
+              if (excess != 0)
+                {
+                  e.crossing_loss += 0.5 * w * excess * (dn - dn_old);
+                  excess = 0;
+                }
+              if (old_state > law.parameters().eta0 &&
+                  !BilinearLaw::failed(state[pair]) && (dn_old < 0) != (dn < 0))
+                {
+                  // Crossing Delta_n = 0 with the law's tractions would
+                  // lose w (K0 - K_s) |dn_old dn| / 2 on closing and create
+                  // as much on opening, with K_s of the state on the
+                  // tension side.
+                  const double jump = law.compression_stiffness() -
+                                      law.tension_secant_stiffness(
+                                        dn < 0 ? old_state : state[pair]);
+                  const double kink = 0.5 * w * jump * dn_old * dn;
+                  if (dn < 0)
+                    e.crossing_loss -= kink;
+                  else
+                    {
+                      // Opening: the compression branch once more, whose
+                      // excess over the law works over this step and the
+                      // next.
+                      tn     = law.compression_stiffness() * dn;
+                      excess = tn - law_tn;
+                      e.crossing_loss +=
+                        kink + 0.5 * w * excess * (dn - dn_old);
+                    }
+                }
+              dn_old = dn;
               if (!BilinearLaw::failed(old_state) &&
                   BilinearLaw::failed(state[pair]))
                 {
@@ -61,7 +98,7 @@ namespace pbx
                 }
               moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt);
               if (with_energy)
-                e.recoverable += 0.5 * w * (tn * dn + tt * dt);
+                e.recoverable += 0.5 * w * (law_tn * dn + tt * dt);
             }
           frame.add_moment(f, d, moment);
         }
@@ -109,6 +146,8 @@ namespace pbx
     CohesiveForces::save(Checkpoint::Writer &writer) const
     {
       writer.put(lambda_max);
+      writer.put(previous_dn);
+      writer.put(excess_traction);
       writer.put(failures);
     }
 
@@ -116,6 +155,8 @@ namespace pbx
     CohesiveForces::load(Checkpoint::Reader &reader)
     {
       reader.get_same_size(lambda_max);
+      reader.get_same_size(previous_dn);
+      reader.get_same_size(excess_traction);
       reader.get(failures);
     }
   } // namespace Cohesive

@@ -159,19 +159,6 @@ namespace pbx
                   " (auto, safety factor " + format(safety_factor) + ")" :
                   std::string(" (given)"))
             << ", about " << std::ceil(end_time / dt) << " steps\n";
-      // Measured (doc/stability.md): with a stiffer cohesive law the ledger
-      // of scenes with much damage drifts past 0.5 % of the external work at
-      // a safety factor of 0.8, and closes to 1e-4 at 0.4.
-      double eta0 = 1;
-      for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
-        eta0 = std::min(eta0, cohesive->law(t).parameters().eta0);
-      if (requested_time_step == "auto" && safety_factor > 0.4 &&
-          eta0 <= 1e-4 * (1 + 1e-9))
-        pcout << "  note: with eta0 <= 1e-4 the energy ledger was measured "
-                 "to drift past 0.5 % at this safety factor once faces fail "
-                 "in numbers; Time/Safety factor = 0.4 closes it (see "
-                 "doc/stability.md)\n";
-
       // Element-size criteria for cohesive surfaces (Cohesive::ZoneCriteria)
       pcout << "  cohesive-zone criteria at h = " << h * 1e6 << " um:\n";
       for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)

@@ -223,7 +223,7 @@ namespace pbx
       if (model.contact)
         for (const auto &[k, pair] : model.cohesive_forces->new_failures())
           model.contact->register_failed_pair(k, pair);
-      ledger.contact_loss += faces.released;
+      ledger.contact_loss += faces.released + faces.crossing_loss;
       if (with_energy)
         ledger.cohesive_recoverable = faces.recoverable;
       stats.face_seconds += std::chrono::duration<double>(

@@ -41,8 +41,9 @@ namespace pbx
       std::string parameters;
     };
 
-    /** The format version write() stores; read() refuses others. */
-    constexpr unsigned int format_version = 1;
+    /** The format version write() stores; read() refuses others. 2: the
+     * cohesive faces keep each pair's last Delta_n and traction excess. */
+    constexpr unsigned int format_version = 2;
 
     /** One process's state, in named parts, as bytes. */
     class Writer

@@ -167,6 +167,26 @@ namespace pbx
         return dn < 0 ? 0.5 * k0 * dn * dn : 0.;
       }
 
+      /** Compression penalty K0 (Pa/m). */
+      inline double
+      compression_stiffness() const
+      {
+        return k0;
+      }
+
+      /** Secant normal stiffness in tension of a state, T_max (1 - eta) /
+       * (eta (1 - eta0) Delta_nc) with eta = max(eta0, lambda_max) (Pa/m):
+       * K0 while intact, K0 eta0/eta once damaged. */
+      inline double
+      tension_secant_stiffness(const double lambda_max) const
+      {
+        if (lambda_max >= 1.)
+          return 0;
+        const double eta = lambda_max > p.eta0 ? lambda_max : p.eta0;
+        return p.maximum_traction * (1. - eta) * inv_dnc /
+               (eta * (1. - p.eta0));
+      }
+
       /** Damage of a state, (lambda_max - eta0) / (1 - eta0) within [0, 1]:
        * the softened fraction of the strength. */
       inline double

@@ -24,7 +24,19 @@ namespace pbx
      * from the minus to the plus side, and the separation is
      * Delta = u+ - u- (the two nodes coincide in the reference configuration,
      * periodic pairs included). The forces are the gradient of the face's
-     * energy, the turn of the frame (the moment) included. A face whose two
+     * energy, the turn of the frame (the moment) included.
+     *
+     * A damaged pair is stiffer in compression (the penalty K0) than in
+     * tension (the secant K_s = K0 eta0/eta): where the central-difference
+     * step carries it across Delta_n = 0, the trapezoidal work of the law's
+     * force differs from the change of its energy by
+     * w (K0 - K_s) |Delta_n^n Delta_n^{n+1}| / 2, lost on closing and
+     * created on opening. So that no energy is created, a damaged pair keeps
+     * the compression branch for the one evaluation in which it opens
+     * (T_n = K0 Delta_n; the excess over the law is remembered): every
+     * crossing then loses energy or none. The differences are booked
+     * (StepEnergies::crossing_loss) and the ledger closes (doc/theory.md,
+     * "Damaged faces crossing Delta_n = 0"). A face whose two
      * pairs have failed is skipped: it is the contact module's. The pairs
      * that fail in a step are listed (new_failures()), so that whoever holds
      * failed faces apart can take them over.
@@ -41,6 +53,11 @@ namespace pbx
         double released = 0;
         /** Elastic energy stored in the faces, if asked for. */
         double recoverable = 0;
+        /** Lost by damaged pairs crossing Delta_n = 0 (add_forces()): the
+         * trapezoidal work of their forces over the step minus the change
+         * of their energy, with the sign of a loss. Positive over every
+         * crossing; a single step's share may have either sign. */
+        double crossing_loss = 0;
       };
 
       /**
@@ -117,7 +134,13 @@ namespace pbx
       load(Checkpoint::Reader &reader);
 
     private:
-      std::vector<double>                                lambda_max;
+      std::vector<double> lambda_max;
+      /** Delta_n of the two pairs of every face at the last evaluation
+       * (m). */
+      std::vector<double> previous_dn;
+      /** Normal traction applied at the last evaluation in excess of the
+       * law's, by a damaged pair that had just opened (Pa); 0 otherwise. */
+      std::vector<double>                                excess_traction;
       std::vector<std::pair<unsigned int, unsigned int>> failures;
     };
   } // namespace Cohesive
