@@ -25,6 +25,12 @@ add_test(NAME app/checkpoint_kill
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_kill.sh
           $<TARGET_FILE:pbx-cfem> ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_kill)
 
+# The set-up in groups (Geometry/Set-up group size) on 3 and 4 processes
+# gives the results of 1 process.
+add_test(NAME app/mpi_groups
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_groups.sh
+          $<TARGET_FILE:pbx-cfem> ${CMAKE_CURRENT_BINARY_DIR}/mpi_groups)
+
 # contrib/verify on its cheaper cases without their finest levels: the
 # observed orders (Prony update under sinusoidal loading 2, frictional work
 # 1, heat kernel 2), the exact cases (fracture energy = Phi0 x crack

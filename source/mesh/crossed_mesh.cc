@@ -26,6 +26,17 @@ namespace pbx
         "Side h of the squares of the crossed-triangle mesh (each square is "
         "four triangles); L/h must be an integer. The paper uses 15-60e-6. "
         "Units: m.");
+      prm.declare_entry(
+        "Set-up group size",
+        "0",
+        dealii::Patterns::Integer(0),
+        "With MPI, the processes build the mesh in groups of this many "
+        "consecutive ranks: the first of each group alone makes the whole "
+        "serial mesh, partitions it and sends each process of its group its "
+        "part, so no other process holds the whole mesh (the memory of the "
+        "set-up on a cluster). 0: the processes of one node (those sharing "
+        "memory with rank 0); 1: every process builds it. Results do not "
+        "depend on it. Units: processes.");
       prm.leave_subsection();
     }
 
@@ -35,6 +46,7 @@ namespace pbx
       prm.enter_subsection("Geometry");
       side_length  = prm.get_double("Side length");
       element_size = prm.get_double("Element size");
+      group_size   = prm.get_integer("Set-up group size");
       prm.leave_subsection();
       AssertThrow(side_length > 0 && element_size > 0,
                   dealii::ExcMessage(
@@ -134,18 +146,53 @@ namespace pbx
       tria.add_periodicity(pairs);
     }
 
-    void
-    distribute(dealii::Triangulation<2>                             &serial,
-               dealii::parallel::fullydistributed::Triangulation<2> &tria,
-               const bool                                            periodic)
+    unsigned int
+    set_up_group_size(const MPI_Comm comm, const unsigned int group_size)
     {
-      const MPI_Comm     comm = tria.get_communicator();
       const unsigned int n_ranks =
         dealii::Utilities::MPI::n_mpi_processes(comm);
-      if (n_ranks > 1)
-        dealii::GridTools::partition_triangulation(n_ranks, serial);
-      const auto description = dealii::TriangulationDescription::Utilities::
-        create_description_from_triangulation(serial, comm);
+      unsigned int size = group_size;
+      if (size == 0)
+        {
+          // the processes on the node of rank 0
+          MPI_Comm node;
+          MPI_Comm_split_type(comm,
+                              MPI_COMM_TYPE_SHARED,
+                              0,
+                              MPI_INFO_NULL,
+                              &node);
+          int node_size = 1;
+          MPI_Comm_size(node, &node_size);
+          MPI_Comm_free(&node);
+          size = dealii::Utilities::MPI::broadcast(comm,
+                                                   static_cast<unsigned int>(
+                                                     node_size),
+                                                   0);
+        }
+      return std::max(1u, std::min(size, n_ranks));
+    }
+
+    void
+    distribute(
+      const std::function<void(dealii::Triangulation<2> &)> &make_serial,
+      dealii::parallel::fullydistributed::Triangulation<2>  &tria,
+      const bool                                             periodic,
+      const unsigned int                                     group_size)
+    {
+      const MPI_Comm comm        = tria.get_communicator();
+      const auto     description = dealii::TriangulationDescription::Utilities::
+        create_description_from_triangulation_in_groups<2, 2>(
+          make_serial,
+          [](dealii::Triangulation<2> &serial,
+             const MPI_Comm           &comm,
+             const unsigned int) {
+            const unsigned int n_ranks =
+              dealii::Utilities::MPI::n_mpi_processes(comm);
+            if (n_ranks > 1)
+              dealii::GridTools::partition_triangulation(n_ranks, serial);
+          },
+          comm,
+          set_up_group_size(comm, group_size));
       tria.create_triangulation(description);
       if (periodic)
         {

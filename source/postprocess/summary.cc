@@ -61,6 +61,10 @@ namespace pbx
             dealii::Utilities::MPI::sum(memory_mb, comm);
           const double memory_largest =
             dealii::Utilities::MPI::max(memory_mb, comm);
+          const double set_up_largest =
+            dealii::Utilities::MPI::max(simulation.set_up_memory_mb(), comm);
+          const double set_up_smallest =
+            dealii::Utilities::MPI::min(simulation.set_up_memory_mb(), comm);
           std::ostringstream heat_summary;
           if (const auto *heat = simulation.get_heat())
             heat->write_summary(heat_summary);
@@ -115,7 +119,9 @@ namespace pbx
             << "contact_ms_per_step: " << 1e3 * stats.contact_seconds / n_steps
             << "\n"
             << "memory_mb: " << memory_total << "\n"
-            << "memory_mb_largest_process: " << memory_largest << "\n";
+            << "memory_mb_largest_process: " << memory_largest << "\n"
+            << "set_up_memory_mb_largest_process: " << set_up_largest << "\n"
+            << "set_up_memory_mb_smallest_process: " << set_up_smallest << "\n";
           write_on_root(comm,
                         simulation.get_output_directory() + "/summary.txt",
                         s.str());

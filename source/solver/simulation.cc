@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <sys/resource.h>
 #include <unistd.h>
 #if defined(__SSE__)
 #  include <xmmintrin.h>
@@ -276,15 +277,22 @@ namespace pbx
       // Results change at round-off at most (no test output changed).
       _mm_setcsr(_mm_getcsr() | 0x8040);
 #endif
+      Mesh::distribute(
+        [this](dealii::Triangulation<2> &serial) {
+          Mesh::make_crossed_square(serial,
+                                    geometry.side_length,
+                                    geometry.n_squares);
+          Mesh::assign_phases(serial, *microstructure);
+          if (loading.confined)
+            Mesh::make_periodic_in_x(serial);
+        },
+        tria,
+        loading.confined,
+        geometry.group_size);
       {
-        dealii::Triangulation<2> serial;
-        Mesh::make_crossed_square(serial,
-                                  geometry.side_length,
-                                  geometry.n_squares);
-        Mesh::assign_phases(serial, *microstructure);
-        if (loading.confined)
-          Mesh::make_periodic_in_x(serial);
-        Mesh::distribute(serial, tria, loading.confined);
+        rusage usage;
+        getrusage(RUSAGE_SELF, &usage);
+        set_up_memory = usage.ru_maxrss / 1024.; // kB on Linux
       }
       dof_handler.distribute_dofs(fe);
       mesh.build(dof_handler, geometry.side_length, loading.sliding_bottom);

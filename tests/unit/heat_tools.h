@@ -43,16 +43,20 @@ namespace pbx_tests
       , fe(dealii::FE_SimplexDGP<2>(1), 2)
       , side_length(L)
     {
-      dealii::Triangulation<2> serial;
-      pbx::Mesh::make_crossed_square(serial, L, n);
-      for (const auto &cell : serial.active_cell_iterators())
-        {
-          const dealii::Point<2> c = cell->center();
-          cell->set_material_id(is_grain(c[0], c[1]) ? 1 : 0);
-        }
-      if (periodic)
-        pbx::Mesh::make_periodic_in_x(serial);
-      pbx::Mesh::distribute(serial, tria, periodic);
+      pbx::Mesh::distribute(
+        [&](dealii::Triangulation<2> &serial) {
+          pbx::Mesh::make_crossed_square(serial, L, n);
+          for (const auto &cell : serial.active_cell_iterators())
+            {
+              const dealii::Point<2> c = cell->center();
+              cell->set_material_id(is_grain(c[0], c[1]) ? 1 : 0);
+            }
+          if (periodic)
+            pbx::Mesh::make_periodic_in_x(serial);
+        },
+        tria,
+        periodic,
+        0);
       dof_handler.reinit(tria);
       dof_handler.distribute_dofs(fe);
       flat.build(dof_handler, L, false);

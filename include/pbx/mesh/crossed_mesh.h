@@ -7,6 +7,8 @@
 #include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/grid/tria.h>
 
+#include <functional>
+
 namespace pbx
 {
   namespace Mesh
@@ -26,6 +28,9 @@ namespace pbx
       double       side_length  = 3e-3;
       double       element_size = 30e-6;
       unsigned int n_squares    = 100;
+      /** Processes per set-up group, 0: the processes of a node
+       * (distribute()). */
+      unsigned int group_size = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -54,13 +59,26 @@ namespace pbx
     make_periodic_in_x(dealii::Triangulation<2> &tria);
 
     /**
-     * Partition the serial mesh (METIS) and build the fully distributed
-     * triangulation of this process from it; periodicity is carried over.
+     * Build the fully distributed triangulation @p tria. The processes form
+     * groups of @p group_size consecutive ranks (0: the processes that share
+     * the node of rank 0, MPI_COMM_TYPE_SHARED); the first of each group
+     * alone builds the serial mesh with @p make_serial, partitions it over
+     * all processes (METIS, the same partition in every group) and sends each
+     * process of its group the description of its part and ghost layer
+     * (TriangulationDescription). No other process ever holds the whole
+     * mesh. Periodicity in x is added to the distributed mesh if
+     * @p periodic (the serial mesh must have it too).
      */
     void
-    distribute(dealii::Triangulation<2>                             &serial,
-               dealii::parallel::fullydistributed::Triangulation<2> &tria,
-               const bool                                            periodic);
+    distribute(
+      const std::function<void(dealii::Triangulation<2> &)> &make_serial,
+      dealii::parallel::fullydistributed::Triangulation<2>  &tria,
+      const bool                                             periodic,
+      const unsigned int                                     group_size);
+
+    /** The group size distribute() uses for @p group_size on @p comm. */
+    unsigned int
+    set_up_group_size(const MPI_Comm comm, const unsigned int group_size);
   } // namespace Mesh
 } // namespace pbx
 

@@ -212,6 +212,16 @@ namespace pbx
         return output_directory;
       }
 
+      /** Peak resident memory of this process when its part of the mesh
+       * was built (MB): with the serial mesh on the first process of each
+       * set-up group, without it on the others (Geometry/Set-up group
+       * size). */
+      double
+      set_up_memory_mb() const
+      {
+        return set_up_memory;
+      }
+
       /** Output/Test mode: rounded figures, no timings. */
       bool
       in_test_mode() const
@@ -363,6 +373,8 @@ namespace pbx
       OutputSchedule schedule;
       /** Wall time (s) at which this process started the loop. */
       double loop_start_wall = 0;
+      /** set_up_memory_mb() */
+      double set_up_memory = 0;
 
       int stopped_by = 0; // see stop_signal()
     };
