@@ -43,3 +43,12 @@ add_test(NAME contrib/stability_ci
   COMMAND python3 ${CMAKE_SOURCE_DIR}/contrib/stability --build ${CMAKE_BINARY_DIR}
           --check --no-doc --jobs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_ci
           --only base_confined,v1000_unconfined,eta0_0.0001_safety0.4_unconfined,T450K_confined)
+
+# contrib/study on its reduced set-up: the grain-fraction runs behind the
+# temperature histograms (Fig. 16) and the four morphologies (Figs. 19-21)
+# must each reach their end with finite results and |residual|/W <= 0.5 %
+# at every history row.
+add_test(NAME contrib/study_quick
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/contrib/study histograms,morphology
+          --quick --check --no-doc --seeds 1 --jobs 1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/study_quick --build ${CMAKE_BINARY_DIR})
