@@ -38,6 +38,7 @@ namespace pbx
                                double               *f)
     {
       failures.clear();
+      stiffest = {invalid_face, 0.};
       StepEnergies e;
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
         {
@@ -46,9 +47,12 @@ namespace pbx
             continue; // failed: contact's business
           const unsigned int *d = &mesh.face_dofs[8 * k];
           const FaceFrame     frame(u, d, &mesh.face_tangent[2 * k]);
-          const BilinearLaw  &law    = laws.law(mesh.face_type[k]);
-          const double        w      = mesh.face_weight[k];
-          double              moment = 0;
+          const BilinearLaw  &law = laws.law(mesh.face_type[k]);
+          const double        w   = mesh.face_weight[k];
+          // A face shorter than half its length is watched for collapse.
+          const bool short_face = frame.inv_length * w > 1.;
+          double     traction = 0, separation = 0;
+          double     moment = 0;
           for (unsigned int pair = 0; pair < 2; ++pair)
             {
               double dn, dt, tn, tt;
@@ -96,11 +100,26 @@ namespace pbx
                   e.released += w * law.compression_energy(dn);
                   failures.emplace_back(k, pair);
                 }
+              if (short_face)
+                {
+                  traction = std::max(traction, std::abs(tn) + std::abs(tt));
+                  separation =
+                    std::max(separation, std::abs(dn) + std::abs(dt));
+                }
               moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt);
               if (with_energy)
                 e.recoverable += 0.5 * w * (law_tn * dn + tt * dt);
             }
           frame.add_moment(f, d, moment);
+          // The moment's stiffness against the penalty's.
+          if (short_face)
+            {
+              const double ratio = traction * frame.inv_length *
+                                   (1 + separation * frame.inv_length) /
+                                   law.compression_stiffness();
+              if (ratio > stiffest.second)
+                stiffest = {k, ratio};
+            }
         }
       return e;
     }
@@ -149,6 +168,7 @@ namespace pbx
       writer.put(previous_dn);
       writer.put(excess_traction);
       writer.put(failures);
+      writer.put(stiffest);
     }
 
     void
@@ -158,6 +178,7 @@ namespace pbx
       reader.get_same_size(previous_dn);
       reader.get_same_size(excess_traction);
       reader.get(failures);
+      reader.get(stiffest);
     }
   } // namespace Cohesive
 } // namespace pbx

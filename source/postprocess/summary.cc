@@ -102,6 +102,8 @@ namespace pbx
             << "steps: " << simulation.step_number() << "\n"
             << "time_step: " << stepping.initial_time_step() << "\n"
             << "time_step_min: " << stats.smallest_step << "\n"
+            << "largest_face_moment_ratio: " << stats.largest_moment_ratio
+            << "\n"
             << "time_step_changes: " << stats.step_changes << "\n"
             << "end_time: " << simulation.time() << "\n"
             << "interrupted: " << (end.interrupted ? "yes" : "no") << "\n"

@@ -184,19 +184,23 @@ namespace pbx
       // An inverted cell (det F <= 0, or not finite) ends the run on every
       // process, with where and when. One reduction per step, which also
       // tells every process whether any has contact to correct from the next
-      // step on and gives the largest eigenvalue.
-      const std::array<double, 2> local = {
+      // step on and gives the largest eigenvalue and the stiffest face
+      // moment of the last evaluation (reported in summary.txt).
+      const std::array<double, 3> local = {
         {double(int(inverted_cell != numbers_invalid) |
                 (model.contact && model.contact->active() ? 2 : 0)),
-         omega2}};
-      std::array<double, 2> global;
+         omega2,
+         model.cohesive_forces->stiffest_moment().second}};
+      std::array<double, 3> global;
       dealii::Utilities::MPI::max(dealii::ArrayView<const double>(local.data(),
-                                                                  2),
+                                                                  3),
                                   comm,
-                                  dealii::ArrayView<double>(global.data(), 2));
+                                  dealii::ArrayView<double>(global.data(), 3));
       const int flags = static_cast<int>(global[0]);
       contact_active  = flags & 2;
       bulk_omega2     = global[1];
+      stats.largest_moment_ratio =
+        std::max(stats.largest_moment_ratio, global[2]);
       if (omega2 < bulk_omega2)
         worst_cell = numbers_invalid; // another process has it
       if (flags & 1)

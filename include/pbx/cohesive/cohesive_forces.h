@@ -81,6 +81,23 @@ namespace pbx
                  const double         *u,
                  double               *f);
 
+      /** The stiffest face moment of the last add_forces(): the face and
+       * the ratio of its moment's stiffness to the penalty's, about
+       * |T| / (K0 |tau|) (1 + |Delta| / |tau|) ({invalid_face, 0} if no
+       * face is shorter than half its length). The moment of a face grows as
+       * 1/|tau| (FaceFrame): where the cells on the two sides have turned
+       * against each other until |tau| is small against the separations, it
+       * is stiffer than the penalty K0 w of the stable-step estimate, and
+       * the step can blow up (summary.txt: largest_face_moment_ratio;
+       * doc/stability.md). */
+      std::pair<unsigned int, double>
+      stiffest_moment() const
+      {
+        return stiffest;
+      }
+
+      static constexpr unsigned int invalid_face = ~0u;
+
       /** (face, pair) of the pairs that failed in the last call of
        * initialize() or add_forces(), in the order they failed. */
       const std::vector<std::pair<unsigned int, unsigned int>> &
@@ -142,6 +159,7 @@ namespace pbx
        * law's, by a damaged pair that had just opened (Pa); 0 otherwise. */
       std::vector<double>                                excess_traction;
       std::vector<std::pair<unsigned int, unsigned int>> failures;
+      std::pair<unsigned int, double> stiffest = {invalid_face, 0.};
     };
   } // namespace Cohesive
 } // namespace pbx

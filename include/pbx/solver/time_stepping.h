@@ -200,9 +200,12 @@ namespace pbx
         double        contact_seconds = 0; //!< their contact (s)
         unsigned long contact_sweeps  = 0; //!< Jacobi sweeps of contact
         /** Largest penetration left by contact on this process (m). */
-        double       max_penetration = 0;
-        double       smallest_step   = 0; //!< s
-        unsigned int step_changes    = 0;
+        double max_penetration = 0;
+        /** The stiffest face moment of the run, against the penalty
+         * (Cohesive::CohesiveForces::stiffest_moment()). */
+        double       largest_moment_ratio = 0;
+        double       smallest_step        = 0; //!< s
+        unsigned int step_changes         = 0;
       };
 
       explicit TimeStepping(const MPI_Comm comm);
