@@ -44,12 +44,14 @@ add_test(NAME contrib/verify_quick
 
 # A subset of the stability map (doc/stability.md): the base scene, the
 # 1000 m/s impact, a stiff cohesive law (eta0 = 1e-5, unstable before the
-# crossing fix) and the soft binder at 450 K must each be stable or stop
-# cleanly within the residual bound.
+# crossing fix), the soft binder at 450 K and the fixed-anvil corner at
+# 15 um with neo-Hookean grains (a silent wrong answer before faces whose
+# sides turn over failed as a whole) must each be stable or stop cleanly
+# within the residual bound.
 add_test(NAME contrib/stability_ci
   COMMAND python3 ${CMAKE_SOURCE_DIR}/contrib/stability --build ${CMAKE_BINARY_DIR}
           --check --no-doc --jobs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_ci
-          --only base_confined,v1000_unconfined,eta0_1e-05_confined,T450K_confined)
+          --only base_confined,v1000_unconfined,eta0_1e-05_confined,T450K_confined,h15um_grain_neo_hookean_unconfined)
 
 # contrib/study on its reduced set-up: the grain-fraction runs behind the
 # temperature histograms (Fig. 16) and the four morphologies (Figs. 19-21)

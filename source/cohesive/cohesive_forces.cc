@@ -1,6 +1,8 @@
 #include <pbx/cohesive/cohesive_forces.h>
 #include <pbx/cohesive/face_frame.h>
 
+#include <algorithm>
+
 namespace pbx
 {
   namespace Cohesive
@@ -12,6 +14,7 @@ namespace pbx
       lambda_max.assign(2 * mesh.n_faces, 0);
       previous_dn.assign(2 * mesh.n_faces, 0);
       excess_traction.assign(2 * mesh.n_faces, 0);
+      turned_over.assign(mesh.n_faces, 0);
       failures.clear();
       // A pre-cracked specimen: faces failed at t = 0.
       std::array<double, n_interface_types> initial{};
@@ -43,12 +46,19 @@ namespace pbx
       for (unsigned int k = 0; k < mesh.n_faces; ++k)
         {
           double *state = &lambda_max[2 * k];
-          if (BilinearLaw::failed(state[0]) && BilinearLaw::failed(state[1]))
+          if (turned_over[k] ||
+              (BilinearLaw::failed(state[0]) && BilinearLaw::failed(state[1])))
             continue; // failed: contact's business
-          const unsigned int *d = &mesh.face_dofs[8 * k];
-          const FaceFrame     frame(u, d, &mesh.face_tangent[2 * k]);
+          const unsigned int *d                 = &mesh.face_dofs[8 * k];
+          const double       *reference_tangent = &mesh.face_tangent[2 * k];
+          const FaceFrame     frame(u, d, reference_tangent);
           const BilinearLaw  &law = laws.law(mesh.face_type[k]);
           const double        w   = mesh.face_weight[k];
+          if (FaceFrame::sides_turned_over(u, d, reference_tangent))
+            {
+              turn_over(k, frame, law, w, u, d, e);
+              continue;
+            }
           // A face shorter than half its length is watched for collapse.
           const bool short_face = frame.inv_length * w > 1.;
           double     traction = 0, separation = 0;
@@ -124,6 +134,45 @@ namespace pbx
       return e;
     }
 
+    void
+    CohesiveForces::turn_over(const unsigned int  k,
+                              const FaceFrame    &frame,
+                              const BilinearLaw  &law,
+                              const double        w,
+                              const double       *u,
+                              const unsigned int *d,
+                              StepEnergies       &e)
+    {
+      turned_over[k] = 1;
+      for (unsigned int pair = 0; pair < 2; ++pair)
+        {
+          double      &state = lambda_max[2 * k + pair];
+          double       dn, dt, tn, tt;
+          double      &excess    = excess_traction[2 * k + pair];
+          const double old_state = state;
+          frame.separation(u, d, pair, dn, dt);
+          // The excess of the last evaluation still does its second half of
+          // work.
+          if (excess != 0)
+            {
+              e.crossing_loss +=
+                0.5 * w * excess * (dn - previous_dn[2 * k + pair]);
+              excess = 0;
+            }
+          previous_dn[2 * k + pair] = dn;
+          if (BilinearLaw::failed(old_state))
+            continue;
+          // The energy the pair holds at u, as the ledger counts it; the
+          // state advances as in any evaluation, so that what the pair has
+          // dissipated up to u is in its fracture energy.
+          law.traction(dn, dt, state, tn, tt);
+          e.released += BilinearLaw::failed(state) ?
+                          w * law.compression_energy(dn) :
+                          0.5 * w * (tn * dn + tt * dt);
+          failures.emplace_back(k, pair);
+        }
+    }
+
     template CohesiveForces::StepEnergies
     CohesiveForces::add_forces<true>(const Mesh::FlatMesh &,
                                      const CohesiveLaws &,
@@ -161,12 +210,19 @@ namespace pbx
       return n;
     }
 
+    unsigned int
+    CohesiveForces::count_turned_over() const
+    {
+      return std::count(turned_over.begin(), turned_over.end(), 1);
+    }
+
     void
     CohesiveForces::save(Checkpoint::Writer &writer) const
     {
       writer.put(lambda_max);
       writer.put(previous_dn);
       writer.put(excess_traction);
+      writer.put(turned_over);
       writer.put(failures);
       writer.put(stiffest);
     }
@@ -177,6 +233,7 @@ namespace pbx
       reader.get_same_size(lambda_max);
       reader.get_same_size(previous_dn);
       reader.get_same_size(excess_traction);
+      reader.get_same_size(turned_over);
       reader.get(failures);
       reader.get(stiffest);
     }

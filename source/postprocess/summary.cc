@@ -36,8 +36,11 @@ namespace pbx
         void
         finish(const Solver::Simulation &simulation, const RunEnd &end) override
         {
-          const MPI_Comm comm   = simulation.get_mpi_communicator();
-          const auto     failed = simulation.failed_faces();
+          const MPI_Comm     comm        = simulation.get_mpi_communicator();
+          const auto         failed      = simulation.failed_faces();
+          const unsigned int turned_over = dealii::Utilities::MPI::sum(
+            simulation.get_cohesive_forces().count_turned_over(),
+            comm);
           // faces handed to contact, node pairs and slave nodes in contact
           std::vector<unsigned int> contact_counts(3, 0);
           if (const auto *contact = simulation.get_contact())
@@ -92,6 +95,7 @@ namespace pbx
             << heat_summary.str() << "failed_faces_grain: " << failed[0] << "\n"
             << "failed_faces_matrix: " << failed[1] << "\n"
             << "failed_faces_interface: " << failed[2] << "\n"
+            << "turned_over_faces: " << turned_over << "\n"
             << "contact_faces: " << contact_counts[0] << "\n"
             << "contact_closed_pairs: " << contact_counts[1] << "\n"
             << "contact_closed_nodes: " << contact_counts[2] << "\n"

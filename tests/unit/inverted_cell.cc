@@ -1,6 +1,9 @@
 // A run the mesh cannot follow stops cleanly on every process: a binder
 // block hit at 3000 m/s with a 1 ns ramp, contact off (failed faces let
-// the material through), inverts a cell near the impact face. run() writes the
+// the material through), inverts a cell near the impact face. (Which stop
+// comes first is chaotic at this speed: with an end time of 1e-7 s, whose
+// step is a little shorter, a binder cell is squeezed below a tenth of the
+// initial step first, the other clean stop.) run() writes the
 // results so far (energy.csv up to then, summary.txt with interrupted: yes and
 // stopped_by naming the cell) and then throws one error, on 1 and 2 processes
 // alike, that says where and when. (The energies at the stop differ between 1
@@ -34,7 +37,7 @@ main(int argc, char **argv)
     " subsection uniform\n  set Phase = binder\n end\nend\n"
     "subsection Loading\n set Impact velocity = 3000\n"
     " set Ramp time = 1e-9\nend\n"
-    "subsection Time\n set End time = 1e-7\nend\n"
+    "subsection Time\n set End time = 2e-7\nend\n"
     "subsection Contact\n set Enabled = false\nend\n"
     "subsection Output\n set Directory = " +
     directory + "\n set Test mode = true\nend\n");
@@ -63,8 +66,8 @@ main(int argc, char **argv)
     at != std::string::npos && cell != std::string::npos ?
       flat.substr(at, cell - at) :
       std::string("?");
-  const double t = std::atof(when.substr(7).c_str());
-  check(t > 0 && t < 1e-7, "it stopped before the end time");
+  const double t = when.size() > 7 ? std::atof(when.substr(7).c_str()) : 0;
+  check(t > 0 && t < 2e-7, "it stopped before the end time");
   if (root)
     {
       std::ifstream     summary(directory + "/summary.txt");

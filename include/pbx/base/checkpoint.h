@@ -42,8 +42,9 @@ namespace pbx
     };
 
     /** The format version write() stores; read() refuses others. 2: the
-     * cohesive faces keep each pair's last Delta_n and traction excess. */
-    constexpr unsigned int format_version = 2;
+     * cohesive faces keep each pair's last Delta_n and traction excess; 3:
+     * and which faces failed as a whole when their sides turned over. */
+    constexpr unsigned int format_version = 3;
 
     /** One process's state, in named parts, as bytes. */
     class Writer

@@ -13,6 +13,8 @@ namespace pbx
 {
   namespace Cohesive
   {
+    struct FaceFrame;
+
     /**
      * The cohesive faces of the time loop: the state lambda_max of the two
      * node pairs of every face of a FlatMesh, and the face kernel that adds
@@ -37,7 +39,14 @@ namespace pbx
      * crossing then loses energy or none. The differences are booked
      * (StepEnergies::crossing_loss) and the ledger closes (doc/theory.md,
      * "Damaged faces crossing Delta_n = 0"). A face whose two
-     * pairs have failed is skipped: it is the contact module's. The pairs
+     * pairs have failed is skipped: it is the contact module's. So is a
+     * face whose two sides have turned by more than a right angle against
+     * each other (FaceFrame::sides_turned_over(): a crack opened past its
+     * tip about the one pair still holding): it fails as a whole, its
+     * mid-surface frame being no longer one the law can be resolved in (as
+     * the sides fold back over each other it shrinks to nothing and the
+     * moment, which grows as 1/|tau|, blows the step up; doc/stability.md).
+     * The energy its pairs held goes with the failure (released). The pairs
      * that fail in a step are listed (new_failures()), so that whoever holds
      * failed faces apart can take them over.
      */
@@ -47,8 +56,9 @@ namespace pbx
       /** What a force evaluation adds to the ledger (J/m). */
       struct StepEnergies
       {
-        /** Compression energy of the pairs that failed in this evaluation:
-         * it goes with the failure (contact holds a failed pair without
+        /** Compression energy of the pairs that failed in this evaluation,
+         * and the energy held by the pairs of faces that turned over: it
+         * goes with the failure (contact holds a failed pair without
          * storing energy). */
         double released = 0;
         /** Elastic energy stored in the faces, if asked for. */
@@ -113,12 +123,13 @@ namespace pbx
         return lambda_max;
       }
 
-      /** Whether both pairs of face @p k have failed. */
+      /** Whether face @p k has failed: both its pairs, or the face as a
+       * whole when its sides turned over. */
       bool
       face_failed(const unsigned int k) const
       {
-        return BilinearLaw::failed(lambda_max[2 * k]) &&
-               BilinearLaw::failed(lambda_max[2 * k + 1]);
+        return turned_over[k] || (BilinearLaw::failed(lambda_max[2 * k]) &&
+                                  BilinearLaw::failed(lambda_max[2 * k + 1]));
       }
 
       /** Damage of face @p k, the larger of its two pairs' (0 to 1). */
@@ -127,6 +138,8 @@ namespace pbx
              const CohesiveLaws   &laws,
              const unsigned int    k) const
       {
+        if (turned_over[k])
+          return 1.;
         const BilinearLaw &law = laws.law(mesh.face_type[k]);
         return std::max(law.damage(lambda_max[2 * k]),
                         law.damage(lambda_max[2 * k + 1]));
@@ -141,6 +154,11 @@ namespace pbx
       /** Failed faces of this process per interface type. */
       std::array<unsigned int, n_interface_types>
       count_failed(const Mesh::FlatMesh &mesh) const;
+
+      /** Faces of this process that failed as a whole when their sides
+       * turned over. */
+      unsigned int
+      count_turned_over() const;
 
       /** Write the state that the steps change (checkpoints). */
       void
@@ -157,9 +175,25 @@ namespace pbx
       std::vector<double> previous_dn;
       /** Normal traction applied at the last evaluation in excess of the
        * law's, by a damaged pair that had just opened (Pa); 0 otherwise. */
-      std::vector<double>                                excess_traction;
+      std::vector<double> excess_traction;
+      /** 1 for the faces that failed as a whole when their sides turned
+       * over (their pairs keep the lambda_max they had). */
+      std::vector<unsigned char>                         turned_over;
       std::vector<std::pair<unsigned int, unsigned int>> failures;
       std::pair<unsigned int, double> stiffest = {invalid_face, 0.};
+
+      /** Fail face @p k, whose sides turned over, as a whole: the pairs
+       * still holding advance their state at @p u one last time and hand
+       * the energy they hold to @p e (released), and go to new_failures().
+       */
+      void
+      turn_over(const unsigned int  k,
+                const FaceFrame    &frame,
+                const BilinearLaw  &law,
+                const double        w,
+                const double       *u,
+                const unsigned int *d,
+                StepEnergies       &e);
     };
   } // namespace Cohesive
 } // namespace pbx

@@ -64,6 +64,26 @@ namespace pbx
         ny = tx;
       }
 
+      /**
+       * Whether the two sides of the face have turned by more than a right
+       * angle against each other: the current edges of the minus side,
+       * x_{b-} - x_{a-}, and of the plus side, x_{b+} - x_{a+}, point into
+       * opposite half-planes. Only a face with a failed pair gets there (the
+       * other pair is the hinge): its mid-surface tau, the mean of the two
+       * edges, then shrinks towards zero as they fold back over each other.
+       */
+      static inline bool
+      sides_turned_over(const double       *u,
+                        const unsigned int *d,
+                        const double       *reference_tangent)
+      {
+        const double mx = reference_tangent[0] + u[d[4]] - u[d[0]];
+        const double my = reference_tangent[1] + u[d[5]] - u[d[1]];
+        const double px = reference_tangent[0] + u[d[6]] - u[d[2]];
+        const double py = reference_tangent[1] + u[d[7]] - u[d[3]];
+        return mx * px + my * py < 0;
+      }
+
       /** Normal and tangential separation of node pair @p pair (0 a, 1 b). */
       inline void
       separation(const double       *u,
