@@ -20,6 +20,7 @@
 
 #include <cmath>
 
+#include "../single_face.h"
 #include "../tests.h"
 
 using namespace pbx::Cohesive;
@@ -72,13 +73,7 @@ main()
   const CohesiveLaws laws(prm);
   const BilinearLaw &law = laws.law(matrix);
 
-  pbx::Mesh::FlatMesh mesh;
-  mesh.n_faces       = 1;
-  mesh.face_dofs     = {0, 1, 2, 3, 4, 5, 6, 7};
-  mesh.face_tangent  = {h, 0};
-  mesh.face_weight   = {0.5 * h};
-  mesh.face_type     = {matrix};
-  mesh.face_vertices = {0, 0, h, 0};
+  const pbx::Mesh::FlatMesh mesh = pbx_tests::single_face_mesh(h, matrix);
 
   // Stable step of a pair in compression: omega^2 = K0 w / (m/2).
   const double omega = std::sqrt(2 * law.compression_stiffness() * 0.5 * h / m);

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "../single_face.h"
 #include "../tests.h"
 
 using namespace pbx::Cohesive;
@@ -57,14 +58,8 @@ main()
   const CohesiveLaws laws(prm);
   const BilinearLaw &law = laws.law(matrix);
 
-  pbx::Mesh::FlatMesh mesh;
-  mesh.n_faces       = 1;
-  mesh.face_dofs     = {0, 1, 2, 3, 4, 5, 6, 7};
-  mesh.face_tangent  = {h, 0};
-  mesh.face_weight   = {0.5 * h};
-  mesh.face_type     = {matrix};
-  mesh.face_vertices = {0, 0, h, 0};
-  const double w     = 0.5 * h;
+  const pbx::Mesh::FlatMesh mesh = pbx_tests::single_face_mesh(h, matrix);
+  const double              w    = 0.5 * h;
 
   CohesiveForces faces;
   faces.initialize(mesh, laws);
