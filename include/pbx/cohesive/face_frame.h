@@ -68,9 +68,10 @@ namespace pbx
        * Whether the two sides of the face have turned by more than a right
        * angle against each other: the current edges of the minus side,
        * x_{b-} - x_{a-}, and of the plus side, x_{b+} - x_{a+}, point into
-       * opposite half-planes. Only a face with a failed pair gets there (the
-       * other pair is the hinge): its mid-surface tau, the mean of the two
-       * edges, then shrinks towards zero as they fold back over each other.
+       * opposite half-planes. In practice only a face with a failed pair
+       * gets there (the other pair is the hinge); its mid-surface tau, the
+       * mean of the two edges, then shrinks towards zero as they fold back
+       * over each other.
        */
       static inline bool
       sides_turned_over(const double       *u,
