@@ -533,6 +533,20 @@ namespace pbx
               ((flags[0] & released_flag) && (flags[1] & released_flag)))
             continue;
           const unsigned int *d = &pair_slots[8 * r];
+          // A face whose two sides have turned by more than a right angle
+          // against each other (a turned-over face, or a failed one that
+          // folded back later) has no normal its pairs could be held along:
+          // its failed nodes continue as slaves of the partner side, for
+          // good.
+          if (Cohesive::FaceFrame::sides_turned_over(u,
+                                                     d,
+                                                     &pair_tangent[2 * r]))
+            {
+              for (unsigned int pair = 0; pair < 2; ++pair)
+                if (flags[pair] & failed_flag)
+                  flags[pair] |= released_flag;
+              continue;
+            }
           // The face at the predicted positions, and where a pair
           // penetrates at the start of the step (u^n = u* - dt v^{n+1/2}),
           // on a local copy of its eight dofs.
@@ -551,8 +565,7 @@ namespace pbx
               if (dn * dn + dt_ * dt_ > release * release * length * length ||
                   frame.inv_length * length > 2.)
                 {
-                  // Large sliding or opening, or a face whose two sides
-                  // have turned against each other so that its mid-surface
+                  // Large sliding or opening, or a face whose mid-surface
                   // has shrunk to half its length: the two nodes continue as
                   // slaves of the partner side, for good.
                   flags[pair] |= released_flag;

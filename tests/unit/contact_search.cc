@@ -9,7 +9,9 @@
 // segment near x = L. In an unconfined scene the traction-free sides enter
 // at the first failure; a penetration a free-side node is found with is
 // held, not pushed out (that would be energy from nothing), and a further
-// approach of the intruding segment pushes the node along.
+// approach of the intruding segment pushes the node along. A failed face
+// whose two sides turn by more than a right angle against each other
+// releases its pairs to node-to-segment contact.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -169,6 +171,50 @@ main(int argc, char **argv)
       support += impulse;
     check(relative_error(-support, 2 * m * 1e-3 * h / dt) < 1e-9,
           "the prescribed segment takes the impulse");
+  }
+
+  {
+    // A failed face whose plus side is turned about b+ (closing on b- by
+    // delta within the step) by theta against its minus side: up to a
+    // right angle pair b is held along the face normal; past it the face
+    // frame gives no normal, and both pairs go to node-to-segment contact
+    // (for good), although the mid-surface is still longer than half the
+    // face (the other release rule).
+    const auto closed_pairs_at = [&](const double theta, bool &released) {
+      const Strip     strip(1, h, pbx::Cohesive::grain);
+      ContactSurfaces contact(laws, strip.view);
+      using Vector = StepState::Vector;
+      Vector u(8), v(8), f(8), inverse_mass(8), scratch(8);
+      for (unsigned int i = 0; i < 8; ++i)
+        inverse_mass[i] = 1 / m;
+      StepState state;
+      state.time_step    = dt;
+      state.displacement = &u;
+      state.velocity     = &v;
+      state.force        = &f;
+      state.inverse_mass = &inverse_mass;
+      contact.register_failed_pair(0, 0);
+      contact.register_failed_pair(0, 1);
+      const double t = theta * M_PI / 180, delta = 1e-3 * h;
+      // b+ = (h, -delta), a+ = b+ - h (cos t, -sin t)
+      u[2] = h - h * std::cos(t);
+      u[3] = -delta + h * std::sin(t);
+      u[7] = -delta;
+      v[3] = v[7] = -delta / dt;
+      contact.correct(state, scratch);
+      released = contact.pair_released(0, 0) && contact.pair_released(0, 1);
+      return contact.statistics().closed_pairs;
+    };
+    bool               released_80, released_100;
+    const unsigned int closed_80  = closed_pairs_at(80, released_80);
+    const unsigned int closed_100 = closed_pairs_at(100, released_100);
+    std::cout << "sides turned by 80 degrees: " << closed_80
+              << " closed pair; by 100 degrees: " << closed_100
+              << " closed pairs\n";
+    check(closed_80 == 1 && !released_80,
+          "turned by less than a right angle, pair b is held");
+    check(closed_100 == 0 && released_100,
+          "turned by more, both pairs are released to node-to-segment");
   }
   return pbx_tests::exit_code();
 }

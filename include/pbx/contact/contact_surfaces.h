@@ -128,8 +128,12 @@ namespace pbx
      *   failed face are segments, oriented so that the right normal n of
      *   x_2 - x_1 points out of their cell, and so are the traction-free
      *   sides of unconfined scenes. Slaves are the nodes of free sides and
-     *   the two nodes of a node pair whose tangential separation has passed
-     *   ContactLaws::release_slip times the face length (for good). A slave
+     *   the two nodes of a node pair whose separation has passed
+     *   ContactLaws::release_slip times the face length, whose face's
+     *   mid-surface has shrunk to half its length, or whose face's two
+     *   sides have turned by more than a right angle against each other
+     *   (Cohesive::FaceFrame::sides_turned_over(): the frame gives no
+     *   normal to hold the pair along); all for good. A slave
      *   s is judged against the closest segment facing its own side (not
      *   containing s), with xi = (x_s - x_1).e/|e|^2 in [0, 1] and
      *   g = (x_s - x_1).n, and at most search_margin h behind it; the gap
