@@ -33,6 +33,14 @@ namespace pbx
       return initial;
     }
 
+    namespace
+    {
+      /** Faces ahead whose nodes the face loop asks the cache for: the
+       * nodes of a face's plus side lie far from those of its minus side
+       * in the vectors, and their loads stalled the loop. */
+      constexpr unsigned int prefetch_distance = 8;
+    } // namespace
+
     template <bool with_energy>
     CohesiveForces::StepEnergies
     CohesiveForces::add_forces(const Mesh::FlatMesh &mesh,
@@ -42,9 +50,20 @@ namespace pbx
     {
       failures.clear();
       stiffest = {invalid_face, 0.};
-      StepEnergies e;
-      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+      StepEnergies       e;
+      const unsigned int n_faces = mesh.n_faces;
+      for (unsigned int k = 0; k < n_faces; ++k)
         {
+          if (k + prefetch_distance < n_faces)
+            {
+              const unsigned int *ahead =
+                &mesh.face_dofs[8 * (k + prefetch_distance)];
+              for (unsigned int i = 0; i < 8; i += 2)
+                {
+                  __builtin_prefetch(u + ahead[i]);
+                  __builtin_prefetch(f + ahead[i], 1);
+                }
+            }
           double *state = &lambda_max[2 * k];
           if (turned_over[k] ||
               (BilinearLaw::failed(state[0]) && BilinearLaw::failed(state[1])))
