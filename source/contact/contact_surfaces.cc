@@ -629,7 +629,20 @@ namespace pbx
       };
       // A slave is computed by the process that owns it.
       const std::size_t n_owned = state.displacement->locally_owned_size();
-      for (unsigned int s = 0; s < slaves.size(); ++s)
+      // The current ends of every segment, once per step: a segment is a
+      // candidate of many slaves, and reading its dofs and then u for each
+      // of them was where the loop waited.
+      const unsigned int n_segments = segments.size();
+      segment_ends.resize(4 * n_segments);
+      for (unsigned int k = 0; k < n_segments; ++k)
+        {
+          const Segment &m = segments[k];
+          for (unsigned int i = 0; i < 4; ++i)
+            segment_ends[4 * k + i] = position(m.dofs[i], m.X[i]);
+        }
+      const double      *ends     = segment_ends.data();
+      const unsigned int n_slaves = slaves.size();
+      for (unsigned int s = 0; s < n_slaves; ++s)
         {
           Slave &sl = slaves[s];
           if ((sl.pair != invalid && !(pair_flags[sl.pair] & released_flag)) ||
@@ -647,11 +660,9 @@ namespace pbx
           const double xs = position(sl.dofs[0], sl.X[0]);
           const double ys = position(sl.dofs[1], sl.X[1]);
           // Outward normal of the slave's own side (unnormalized).
-          const Segment &own = segments[sl.segment];
-          const double   onx =
-            position(own.dofs[3], own.X[3]) - position(own.dofs[1], own.X[1]);
-          const double ony = -(position(own.dofs[2], own.X[2]) -
-                               position(own.dofs[0], own.X[0]));
+          const double *own = &ends[4 * sl.segment];
+          const double  onx = own[3] - own[1];
+          const double  ony = -(own[2] - own[0]);
 
           // The closest facing segment (distance to its closest point); the
           // slave is in contact when it lies behind that segment, within its
@@ -664,11 +675,11 @@ namespace pbx
                  best_distance = std::numeric_limits<double>::max();
           for (const Candidate &c : candidates[s])
             {
-              const Segment &m  = segments[c.segment];
-              const double   x1 = position(m.dofs[0], m.X[0]) + c.shift;
-              const double   y1 = position(m.dofs[1], m.X[1]);
-              const double   ex = position(m.dofs[2], m.X[2]) + c.shift - x1;
-              const double   ey = position(m.dofs[3], m.X[3]) - y1;
+              const double *m  = &ends[4 * c.segment];
+              const double  x1 = m[0] + c.shift;
+              const double  y1 = m[1];
+              const double  ex = m[2] + c.shift - x1;
+              const double  ey = m[3] - y1;
               if (onx * ey - ony * ex >= 0.)
                 continue; // not facing the slave's side
               const double l2 = ex * ex + ey * ey;

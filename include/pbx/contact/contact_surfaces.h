@@ -532,9 +532,12 @@ namespace pbx
       std::vector<unsigned int> pair_order;
 
       // Node-to-segment contact
-      std::vector<Segment>                           segments;
-      std::vector<Slave>                             slaves;
-      std::vector<std::vector<Candidate>>            candidates;   // per slave
+      std::vector<Segment>                segments;
+      std::vector<Slave>                  slaves;
+      std::vector<std::vector<Candidate>> candidates; // per slave
+      /** Current (x1, y1, x2, y2) of every segment (m), the scratch of
+       * collect_slave_constraints(). */
+      std::vector<double>                            segment_ends;
       std::unordered_map<unsigned int, unsigned int> slave_of_dof; // x dof
       bool                                           free_sides_added = false;
 
