@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <optional>
 
 namespace pbx
 {
@@ -547,15 +546,10 @@ namespace pbx
                   flags[pair] |= released_flag;
               continue;
             }
-          // The face at the predicted positions, and where a pair
-          // penetrates at the start of the step (u^n = u* - dt v^{n+1/2}),
-          // on a local copy of its eight dofs.
-          const Cohesive::FaceFrame     frame(u, d, &pair_tangent[2 * r]);
-          static constexpr unsigned int local[8] = {0, 1, 2, 3, 4, 5, 6, 7};
-          double                        u_old[8];
-          std::optional<Cohesive::FaceFrame> frame_old;
-          const double                       length = 2 * pair_weight[r];
-          const unsigned int                 type   = pair_type[r];
+          // The face at the predicted positions.
+          const Cohesive::FaceFrame frame(u, d, &pair_tangent[2 * r]);
+          const double              length = 2 * pair_weight[r];
+          const unsigned int        type   = pair_type[r];
           for (unsigned int pair = 0; pair < 2; ++pair)
             {
               if (!(flags[pair] & failed_flag) || (flags[pair] & released_flag))
@@ -575,17 +569,19 @@ namespace pbx
                 continue; // the pair is its face's process's
               if (dn >= 0.)
                 continue; // open: nothing to hold
-              if (!frame_old)
-                {
-                  for (unsigned int i = 0; i < 8; ++i)
-                    u_old[i] = u[d[i]] - dt * v[d[i]];
-                  frame_old.emplace(u_old, local, &pair_tangent[2 * r]);
-                }
-              double dn_old, dt_old;
-              frame_old->separation(u_old, local, pair, dn_old, dt_old);
-              // A penetration the pair starts the step with (it failed in
+              // The separation at the start of the step (u^n = u* - dt
+              // v^{n+1/2}) along the same n, so that g* - g^n = dt B.v: a
+              // penetration the pair starts the step with (it failed in
               // compression) is held, not pushed out.
-              const double held = std::min(0., dn_old);
+              double wn = 0;
+              for (unsigned int side = 0; side < 2; ++side)
+                {
+                  const unsigned int *e = d + 4 * pair + 2 * side;
+                  wn += (side == 0 ? -1. : 1.) *
+                        (frame.nx * v[e[0]] + frame.ny * v[e[1]]);
+                }
+              const double dn_old = dn - dt * wn;
+              const double held   = std::min(0., dn_old);
               if (dn >= held)
                 continue;
               // Gap gradient: -n on the minus node and +n on the plus node,

@@ -11,7 +11,9 @@
 // held, not pushed out (that would be energy from nothing), and a further
 // approach of the intruding segment pushes the node along. A failed face
 // whose two sides turn by more than a right angle against each other
-// releases its pairs to node-to-segment contact.
+// releases its pairs to node-to-segment contact, and a held penetration is
+// measured along the normal of the step, so that a face that turns does not
+// push it out.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -215,6 +217,50 @@ main(int argc, char **argv)
           "turned by less than a right angle, pair b is held");
     check(closed_100 == 0 && released_100,
           "turned by more, both pairs are released to node-to-segment");
+  }
+
+  {
+    // A held penetration is measured along the normal of the step. Pair a
+    // of a failed face, at rest, penetrates by delta along a direction
+    // turned by alpha = 10 degrees from the normal of the face at the
+    // start of the step; within the step the plus side turns by 20
+    // degrees about a+, so that the face normal turns by 10 degrees and
+    // lines up with the penetration. The pair does not move: nothing may
+    // push it out (that would be energy from nothing).
+    const Strip     strip(1, h, pbx::Cohesive::grain);
+    ContactSurfaces contact(laws, strip.view);
+    using Vector = StepState::Vector;
+    Vector u(8), v(8), f(8), inverse_mass(8), scratch(8);
+    for (unsigned int i = 0; i < 8; ++i)
+      inverse_mass[i] = 1 / m;
+    StepState state;
+    state.time_step    = dt;
+    state.displacement = &u;
+    state.velocity     = &v;
+    state.force        = &f;
+    state.inverse_mass = &inverse_mass;
+    contact.register_failed_pair(0, 0);
+    contact.register_failed_pair(0, 1);
+    const double alpha = 10 * M_PI / 180, delta = 1e-3 * h;
+    // a+ = (delta sin alpha, -delta cos alpha); b+ = a+ + h (cos 2 alpha,
+    // sin 2 alpha), from a+ + (h, 0) at the start of the step
+    u[2] = delta * std::sin(alpha);
+    u[3] = -delta * std::cos(alpha);
+    u[6] = u[2] + h * std::cos(2 * alpha) - h;
+    u[7] = u[3] + h * std::sin(2 * alpha);
+    v[6] = (h * std::cos(2 * alpha) - h) / dt;
+    v[7] = h * std::sin(2 * alpha) / dt;
+    const std::vector<double> before(u.begin(), u.end());
+    contact.correct(state, scratch);
+    bool unchanged = true;
+    for (unsigned int i = 0; i < 8; ++i)
+      unchanged = unchanged && u[i] == before[i];
+    std::cout << "turning face: closed pairs "
+              << contact.statistics().closed_pairs << ", normal loss "
+              << contact.step_ledger().normal_loss << " J/m\n";
+    check(unchanged && contact.statistics().closed_pairs == 0 &&
+            contact.step_ledger().normal_loss == 0,
+          "a held penetration is not pushed out when the face normal turns");
   }
   return pbx_tests::exit_code();
 }
