@@ -141,7 +141,9 @@ namespace pbx
      *
      * <h3>Corrector</h3>
      * With the gap g* at the predicted positions and g^n at the start of
-     * the step, a constraint requires g^{n+1} >= g_req = min(0, g^n): the
+     * the step (for a node pair along this step's normal, g^n = g* - dt
+     * B.v, so that the turn of its face within the step is no push-out),
+     * a constraint requires g^{n+1} >= g_req = min(0, g^n): the
      * approach of this step is stopped, and a penetration the step starts
      * with (a face that failed in compression, a change of segment) is
      * held, not pushed out, so that a correction never releases energy it
