@@ -129,12 +129,7 @@ main(int argc, char **argv)
     Vector u(14), v(14), f(14), inverse_mass(14), scratch(14);
     for (unsigned int i = 8; i < 14; ++i)
       inverse_mass[i] = 1 / m;
-    StepState state;
-    state.time_step    = dt;
-    state.displacement = &u;
-    state.velocity     = &v;
-    state.force        = &f;
-    state.inverse_mass = &inverse_mass;
+    const StepState state = step_state(u, v, f, inverse_mass, dt);
     contact.correct(state, scratch);
     check(contact.statistics().segments == 0, "no free sides before failure");
     contact.register_failed_pair(0, 0);
@@ -185,25 +180,16 @@ main(int argc, char **argv)
     const auto closed_pairs_at = [&](const double theta, bool &released) {
       const Strip     strip(1, h, pbx::Cohesive::grain);
       ContactSurfaces contact(laws, strip.view);
-      using Vector = StepState::Vector;
-      Vector u(8), v(8), f(8), inverse_mass(8), scratch(8);
-      for (unsigned int i = 0; i < 8; ++i)
-        inverse_mass[i] = 1 / m;
-      StepState state;
-      state.time_step    = dt;
-      state.displacement = &u;
-      state.velocity     = &v;
-      state.force        = &f;
-      state.inverse_mass = &inverse_mass;
       contact.register_failed_pair(0, 0);
       contact.register_failed_pair(0, 1);
-      const double t = theta * M_PI / 180, delta = 1e-3 * h;
+      OneCorrection step(8, m, dt);
+      const double  t = theta * M_PI / 180, delta = 1e-3 * h;
       // b+ = (h, -delta), a+ = b+ - h (cos t, -sin t)
-      u[2] = h - h * std::cos(t);
-      u[3] = -delta + h * std::sin(t);
-      u[7] = -delta;
-      v[3] = v[7] = -delta / dt;
-      contact.correct(state, scratch);
+      step.u[2] = h - h * std::cos(t);
+      step.u[3] = -delta + h * std::sin(t);
+      step.u[7] = -delta;
+      step.v[3] = step.v[7] = -delta / dt;
+      step.correct(contact);
       released = contact.pair_released(0, 0) && contact.pair_released(0, 1);
       return contact.statistics().closed_pairs;
     };
@@ -229,19 +215,11 @@ main(int argc, char **argv)
     // push it out (that would be energy from nothing).
     const Strip     strip(1, h, pbx::Cohesive::grain);
     ContactSurfaces contact(laws, strip.view);
-    using Vector = StepState::Vector;
-    Vector u(8), v(8), f(8), inverse_mass(8), scratch(8);
-    for (unsigned int i = 0; i < 8; ++i)
-      inverse_mass[i] = 1 / m;
-    StepState state;
-    state.time_step    = dt;
-    state.displacement = &u;
-    state.velocity     = &v;
-    state.force        = &f;
-    state.inverse_mass = &inverse_mass;
     contact.register_failed_pair(0, 0);
     contact.register_failed_pair(0, 1);
-    const double alpha = 10 * M_PI / 180, delta = 1e-3 * h;
+    OneCorrection step(8, m, dt);
+    auto         &u = step.u, &v = step.v;
+    const double  alpha = 10 * M_PI / 180, delta = 1e-3 * h;
     // a+ = (delta sin alpha, -delta cos alpha); b+ = a+ + h (cos 2 alpha,
     // sin 2 alpha), from a+ + (h, 0) at the start of the step
     u[2] = delta * std::sin(alpha);
@@ -251,7 +229,7 @@ main(int argc, char **argv)
     v[6] = (h * std::cos(2 * alpha) - h) / dt;
     v[7] = h * std::sin(2 * alpha) / dt;
     const std::vector<double> before(u.begin(), u.end());
-    contact.correct(state, scratch);
+    step.correct(contact);
     bool unchanged = true;
     for (unsigned int i = 0; i < 8; ++i)
       unchanged = unchanged && u[i] == before[i];

@@ -111,6 +111,58 @@ namespace contact_tests
         }
   }
 
+  /** The StepState of a step of length @p dt on these vectors. */
+  template <typename VectorType>
+  inline StepState
+  step_state(VectorType  &u,
+             VectorType  &v,
+             VectorType  &f,
+             VectorType  &inverse_mass,
+             const double dt)
+  {
+    StepState state;
+    state.time_step    = dt;
+    state.displacement = &u;
+    state.velocity     = &v;
+    state.force        = &f;
+    state.inverse_mass = &inverse_mass;
+    return state;
+  }
+
+  /**
+   * One call of ContactSurfaces::correct() on @p n free dofs of mass @p m
+   * and a step @p dt; the caller sets the predicted displacements u and
+   * the velocities v.
+   */
+  struct OneCorrection
+  {
+    using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+
+    Vector u, v, f, inverse_mass, scratch;
+
+    OneCorrection(const unsigned int n, const double m, const double dt)
+      : u(n)
+      , v(n)
+      , f(n)
+      , inverse_mass(n)
+      , scratch(n)
+      , dt(dt)
+    {
+      for (unsigned int i = 0; i < n; ++i)
+        inverse_mass[i] = 1. / m;
+    }
+
+    void
+    correct(ContactSurfaces &contact)
+    {
+      StepState state = step_state(u, v, f, inverse_mass, dt);
+      contact.correct(state, scratch);
+    }
+
+  private:
+    const double dt;
+  };
+
   /**
    * Velocity Verlet on lumped masses loaded by constant external forces,
    * with ContactSurfaces::correct() after the predictor, as in the solver.
@@ -170,12 +222,7 @@ namespace contact_tests
               u[i] += dt * v[i];
             }
         }
-      StepState state;
-      state.time_step    = dt;
-      state.displacement = &u;
-      state.velocity     = &v;
-      state.force        = &f;
-      state.inverse_mass = &inverse_mass;
+      const StepState           state = step_state(u, v, f, inverse_mass, dt);
       const std::vector<double> before(u.begin(), u.end());
       contact.correct(state, scratch);
       // the corrections move the loaded nodes too
