@@ -506,6 +506,8 @@ namespace pbx
       slot_position.resize(n);
       slot_old_velocity.resize(n);
       slot_impulse.assign(n, 0.);
+      if (heat_wanted)
+        slot_heat.resize(n, 0.);
       for (unsigned int k = 0; k < n; ++k)
         {
           const unsigned int d = touched[k];
@@ -868,21 +870,29 @@ namespace pbx
       for (const unsigned int k : prescribed_slots)
         if (slot_impulse[k] != 0. && touched[k] < n_owned)
           ledger.boundary_impulses.emplace_back(touched[k], slot_impulse[k]);
-      double             largest = 0;
-      const unsigned int n_slots = touched.size();
-      double *const      impulse = slot_impulse.data();
-      double *const      vel     = slot_velocity.data();
-      double *const      pos     = slot_position.data();
-      const double      *inverse = slot_inverse_mass.data();
-      for (unsigned int k = 0; k < n_slots; ++k)
+      // the largest change in two independent maxima, not one chain
+      double             largest[2] = {0, 0};
+      const unsigned int n_slots    = touched.size();
+      double *const      impulse    = slot_impulse.data();
+      double *const      vel        = slot_velocity.data();
+      double *const      pos        = slot_position.data();
+      const double      *inverse    = slot_inverse_mass.data();
+      const auto         apply_slot = [&](const unsigned int k, double &bound) {
+        const double dv = impulse[k] * inverse[k];
+        impulse[k]      = 0;
+        vel[k] += dv;
+        pos[k] += dt * dv;
+        bound = std::max(bound, std::abs(dv));
+      };
+      unsigned int k = 0;
+      for (; k + 1 < n_slots; k += 2)
         {
-          const double dv = impulse[k] * inverse[k];
-          impulse[k]      = 0;
-          vel[k] += dv;
-          pos[k] += dt * dv;
-          largest = std::max(largest, std::abs(dv));
+          apply_slot(k, largest[0]);
+          apply_slot(k + 1, largest[1]);
         }
-      largest_motion += dt * largest;
+      if (k < n_slots)
+        apply_slot(k, largest[0]);
+      largest_motion += dt * std::max(largest[0], largest[1]);
       if (scratch.get_partitioner()->n_mpi_processes() > 1)
         {
           for (unsigned int k = 0; k < n_slots; ++k)
@@ -923,8 +933,7 @@ namespace pbx
       n_closed_pairs = n_active_slaves = n_closed_slaves = 0;
       max_penetration                                    = 0;
       largest_motion                                     = 0;
-      if (heat_wanted)
-        node_heat.clear();
+      n_heated                                           = 0;
 
       const MPI_Comm comm = scratch.get_mpi_communicator();
       if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
@@ -1015,10 +1024,22 @@ namespace pbx
               double h[2];
               partition.split(heat, c.phase[0], c.phase[1], h[0], h[1]);
               for (unsigned int i = 0; i < c.n_nodes; ++i)
-                if (c.w[i] != 0.)
-                  add_heat(touched[c.node[i][0]],
-                           std::abs(c.w[i]) * h[c.side[i]]);
+                slot_heat[c.node[i][0]] += std::abs(c.w[i]) * h[c.side[i]];
             }
+        }
+      if (heat_wanted)
+        {
+          // One entry per heated node (written in place: appending one by
+          // one costs more than the sum)
+          const unsigned int n_slots = slot_heat.size();
+          if (node_heat.size() < n_slots)
+            node_heat.resize(n_slots);
+          for (unsigned int k = 0; k < n_slots; ++k)
+            if (slot_heat[k] != 0.)
+              {
+                node_heat[n_heated++] = {touched[k], slot_heat[k]};
+                slot_heat[k]          = 0;
+              }
         }
     }
 

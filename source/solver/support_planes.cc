@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace pbx
 {
@@ -23,31 +22,28 @@ namespace pbx
         for (const unsigned int i : *dofs)
           prescribed[i] = true;
       nodes.clear();
-      reference_y.assign(flat_mesh.inverse_mass.size(),
-                         std::numeric_limits<double>::quiet_NaN());
+      near.clear();
+      clearance   = 0;
+      checked_top = 0;
       for (unsigned int c = 0; c < flat_mesh.n_cells; ++c)
         for (unsigned int a = 0; a < 3; ++a)
           {
             const unsigned int i = flat_mesh.cell_dofs[6 * c + 2 * a + 1];
             if (i < prescribed.size() && !prescribed[i])
-              {
-                reference_y[i] = flat_mesh.cell_vertices[6 * c + 2 * a + 1];
-                nodes.emplace_back(i, reference_y[i]);
-              }
+              nodes.emplace_back(i, flat_mesh.cell_vertices[6 * c + 2 * a + 1]);
           }
     }
 
     double
-    SupportPlanes::hold(double                          *u,
-                        double                          *v,
-                        const double                    *f,
-                        const double                     dt,
-                        const double                     u_top_old,
-                        const double                     u_top_new,
-                        double                          &loss,
-                        double                          &anvil_impulse,
-                        const std::vector<unsigned int> *only,
-                        const double                     reach)
+    SupportPlanes::hold(double       *u,
+                        double       *v,
+                        const double *f,
+                        const double  dt,
+                        const double  u_top_old,
+                        const double  u_top_new,
+                        double       &loss,
+                        double       &anvil_impulse,
+                        const double  reach)
     {
       const double top_old = L + u_top_old, top_new = L + u_top_new;
       const double v_plane     = (u_top_new - u_top_old) / dt;
@@ -77,10 +73,18 @@ namespace pbx
         else
           anvil_impulse += J;
       };
-      // A node farther than the band from both planes after the first pass
-      // cannot be carried through one by a later correction shorter than
-      // the band: then only the nodes within it are checked again.
-      if (only == nullptr)
+      // A node outside `near` was at least `clearance` from both planes at
+      // the last check of all nodes, and has moved since by at most the
+      // reach of each call, and the top plane by its own motion: while that
+      // leaves room, none of them can have reached a plane, and only the
+      // nodes near one are checked. Otherwise all of them are, and the
+      // near ones are listed again.
+      clearance -= reach + std::abs(u_top_new - checked_top);
+      checked_top = u_top_new;
+      if (clearance > 0)
+        for (const unsigned int k : near)
+          hold_one(nodes[k].first, nodes[k].second);
+      else
         {
           near.clear();
           for (unsigned int k = 0; k < nodes.size(); ++k)
@@ -91,14 +95,9 @@ namespace pbx
               if (y < band || top_new - y < band)
                 near.push_back(k);
             }
+          clearance = band;
+          ++n_full_checks;
         }
-      else if (reach <= band)
-        for (const unsigned int k : near)
-          hold_one(nodes[k].first, nodes[k].second);
-      else
-        for (const unsigned int i : *only)
-          if (i < reference_y.size() && !std::isnan(reference_y[i]))
-            hold_one(i, reference_y[i]);
       loss += lost;
       return impulse_top;
     }
@@ -135,6 +134,8 @@ namespace pbx
     SupportPlanes::save(Checkpoint::Writer &writer) const
     {
       writer.put(near);
+      writer.put(clearance);
+      writer.put(checked_top);
       writer.put(impulses);
       writer.put(anvil_impulses);
     }
@@ -143,6 +144,8 @@ namespace pbx
     SupportPlanes::load(Checkpoint::Reader &reader)
     {
       reader.get(near);
+      reader.get(clearance);
+      reader.get(checked_top);
       reader.get(impulses);
       reader.get(anvil_impulses);
     }

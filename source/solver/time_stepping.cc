@@ -264,12 +264,24 @@ namespace pbx
       const double t_new = current_time + dt;
 
       // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
-      const double half_dt = 0.5 * dt;
-      for (std::size_t i = 0; i < n_owned; ++i)
+      // and the fastest component, which bounds how far a node moves (two
+      // independent maxima, not one chain of them)
+      const double half_dt    = 0.5 * dt;
+      double       fastest[2] = {0, 0};
+      const auto   predict    = [&](const std::size_t i, double &bound) {
+        v[i] += half_dt * f[i] * inverse_mass[i];
+        u[i] += dt * v[i];
+        bound = std::max(bound, std::abs(v[i]));
+      };
+      std::size_t i = 0;
+      for (; i + 1 < n_owned; i += 2)
         {
-          v[i] += half_dt * f[i] * inverse_mass[i];
-          u[i] += dt * v[i];
+          predict(i, fastest[0]);
+          predict(i + 1, fastest[1]);
         }
+      if (i < n_owned)
+        predict(i, fastest[0]);
+      const double reach = dt * std::max(fastest[0], fastest[1]);
       // Prescribed motion: bottom fixed, top at the exact ramp displacement.
       for (const unsigned int i : mesh.fixed_dofs)
         u[i] = v[i] = 0;
@@ -291,7 +303,8 @@ namespace pbx
                                              u_top_old,
                                              u_top,
                                              ledger.contact_loss,
-                                             anvil_impulse);
+                                             anvil_impulse,
+                                             reach);
       current_u.update_ghost_values();
 
       // Contact: correct the predicted motion by impulses so that failed
@@ -387,8 +400,7 @@ namespace pbx
       stats.max_penetration =
         std::max(stats.max_penetration, contact.last_max_penetration());
       if (model.heat)
-        for (const auto &h : contact.heat())
-          model.heat->add_node_heat(h.dof, h.heat);
+        model.heat->add_node_heats(contact.heat());
       // the corrections must not push nodes through the supports
       impulse += supports.hold(current_u.begin(),
                                current_v.begin(),
@@ -398,7 +410,6 @@ namespace pbx
                                u_top_new,
                                ledger.contact_loss,
                                anvil_impulse,
-                               &contact.touched_dofs(),
                                contact.largest_correction());
       current_u.update_ghost_values();
     }

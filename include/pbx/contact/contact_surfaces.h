@@ -5,6 +5,7 @@
 #include <pbx/contact/contact_laws.h>
 #include <pbx/contact/heat_partition.h>
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
 #include <array>
@@ -239,14 +240,6 @@ namespace pbx
       void
       correct(const StepState &state, Vector &scratch);
 
-      /** Local indices (x and y, owned or ghost, each once) of the nodes of
-       * the contact surfaces: all that correct() may move. */
-      const std::vector<unsigned int> &
-      touched_dofs() const
-      {
-        return touched;
-      }
-
       /** An upper bound of how far the last correct() moved a node of this
        * process in x or y (m). */
       double
@@ -269,11 +262,12 @@ namespace pbx
         heat_wanted = on;
       }
 
-      /** Frictional heat per node of the last correct() (J/m). */
-      const std::vector<NodeHeat> &
+      /** Frictional heat per node of the last correct() (J/m), one entry
+       * per heated node, in the order of the slots. */
+      dealii::ArrayView<const NodeHeat>
       heat() const
       {
-        return node_heat;
+        return {node_heat.data(), n_heated};
       }
 
       /** Rebuild the search from scratch at displacement @p u. */
@@ -493,13 +487,6 @@ namespace pbx
       void
       write_slots(const StepState &state) const;
 
-      void
-      add_heat(const unsigned int dof, const double heat)
-      {
-        if (heat_wanted && heat != 0.)
-          node_heat.push_back({dof, heat});
-      }
-
       const ContactLaws  &laws;
       const MeshView      mesh;
       const HeatPartition partition;
@@ -619,9 +606,15 @@ namespace pbx
                  const Untouched     &untouched);
 
       // Results of the last call
-      StepLedger            ledger;
-      bool                  heat_wanted = false;
+      StepLedger ledger;
+      bool       heat_wanted = false;
+      /** The first n_heated entries are the last correct()'s; the vector
+       * only grows, so that nothing is zeroed every step. */
       std::vector<NodeHeat> node_heat;
+      unsigned int          n_heated = 0;
+      /** Heat of the step at the x slot of each node, summed before it is
+       * handed out (node_heat). */
+      std::vector<double> slot_heat;
       unsigned int n_closed_pairs = 0, n_active_slaves = 0, n_closed_slaves = 0;
       double       max_penetration = 0;
       unsigned int n_sweeps        = 0;

@@ -190,6 +190,32 @@ namespace pbx
       }
 
       /**
+       * add_node_heat() for each entry of @p heats, a vector of anything
+       * with the members dof and heat (Contact::NodeHeat). The entries
+       * ahead are prefetched: the nodes of contact are scattered over the
+       * mesh, and each entry waits twice on memory otherwise.
+       */
+      template <typename Heats>
+      void
+      add_node_heats(const Heats &heats)
+      {
+        constexpr unsigned int ahead = 32;
+        const unsigned int     n     = heats.size();
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            if (k + 2 * ahead < n)
+              __builtin_prefetch(&node_to_vertex[heats[k + 2 * ahead].dof]);
+            if (k + ahead < n)
+              {
+                const unsigned int i = node_to_vertex[heats[k + ahead].dof];
+                if (i != dealii::numbers::invalid_unsigned_int)
+                  __builtin_prefetch(heat_increment.begin() + i, 1);
+              }
+            add_node_heat(heats[k].dof, heats[k].heat);
+          }
+      }
+
+      /**
        * Account for a mechanical step of length @p dt (s); once the time
        * since the last thermal step reaches the interval, take the thermal
        * step (collective: every process calls advance() with the same

@@ -34,25 +34,35 @@ namespace pbx
                  const double          element_size);
 
       /**
-       * Hold the free nodes at the planes after the predictor of a step of
-       * length @p dt in which the top moves from @p u_top_old to
-       * @p u_top_new (m). With @p only, again after a correction that moved
-       * those local dofs by at most @p reach (m). Returns the impactor's
-       * impulse on the specimen (N s/m), adds the anvil's to
-       * @p anvil_impulse (N s/m, up positive) and to @p loss what the nodes
-       * lose beyond the work of the plane (J/m).
+       * Hold the free nodes at the planes after a motion, of the nodes by at
+       * most @p reach (m) and of the top to @p u_top_new (m): after the
+       * predictor of a step of length @p dt in which the top moves from
+       * @p u_top_old to @p u_top_new, and again after each correction of
+       * the step (the same top displacements, the correction's reach).
+       * Only the nodes that can have reached a plane are checked: those
+       * near one at the last check of all of them, until the reaches and
+       * the motion of the top since add up to the width of that band.
+       * Returns the impactor's impulse on the specimen (N s/m), adds the
+       * anvil's to @p anvil_impulse (N s/m, up positive) and to @p loss
+       * what the nodes lose beyond the work of the plane (J/m).
        */
       double
-      hold(double                          *u,
-           double                          *v,
-           const double                    *f,
-           const double                     dt,
-           const double                     u_top_old,
-           const double                     u_top_new,
-           double                          &loss,
-           double                          &anvil_impulse,
-           const std::vector<unsigned int> *only  = nullptr,
-           const double                     reach = 0);
+      hold(double       *u,
+           double       *v,
+           const double *f,
+           const double  dt,
+           const double  u_top_old,
+           const double  u_top_new,
+           double       &loss,
+           double       &anvil_impulse,
+           const double  reach);
+
+      /** How many times hold() checked all nodes. */
+      unsigned int
+      full_checks() const
+      {
+        return n_full_checks;
+      }
 
       /** Record the impulses of the impactor @p impulse and of the anvil
        * @p anvil_impulse (N s/m) of step @p step of length @p dt (s),
@@ -96,11 +106,15 @@ namespace pbx
       double                band = 0;
       /** (local y dof, reference y) of the free y components. */
       std::vector<std::pair<unsigned int, double>> nodes;
-      /** The same by local dof (NaN where none). */
-      std::vector<double> reference_y;
-      /** Entries of nodes within the band of a plane after the last first
-       * pass. */
+      /** Entries of nodes within the band of a plane at the last check of
+       * all nodes. */
       std::vector<unsigned int> near;
+      /** How far from both planes the other nodes are at least (m); not
+       * positive: unknown, the next call checks all nodes. */
+      double clearance = 0;
+      /** The top displacement of the last call (m). */
+      double       checked_top   = 0;
+      unsigned int n_full_checks = 0;
 
       static constexpr unsigned int                 window = 64;
       std::array<std::pair<double, double>, window> impulses;
