@@ -76,11 +76,34 @@ namespace
 
     unsigned int mismatches = 0, held = 0, beyond = 0;
     double       loss = 0, loss_ref = 0, anvil = 0, anvil_ref = 0;
-    const auto   compare = [&](const double impulse, const double impulse_ref) {
-      if (u != u_ref || v != v_ref || impulse != impulse_ref ||
-          loss != loss_ref || anvil != anvil_ref)
-        ++mismatches;
-    };
+    // Both planes after a motion of the nodes by at most reach; returns
+    // the impactor's impulse, counts the passes that differ.
+    const auto hold =
+      [&](const double u_top_old, const double u_top, const double reach) {
+        u_ref = u, v_ref = v;
+        const double impulse     = planes.hold(u.data(),
+                                           v.data(),
+                                           f.data(),
+                                           dt,
+                                           u_top_old,
+                                           u_top,
+                                           loss,
+                                           anvil,
+                                           reach);
+        const double impulse_ref = reference.hold(u_ref.data(),
+                                                  v_ref.data(),
+                                                  f.data(),
+                                                  dt,
+                                                  u_top_old,
+                                                  u_top,
+                                                  loss_ref,
+                                                  anvil_ref,
+                                                  everything);
+        if (u != u_ref || v != v_ref || impulse != impulse_ref ||
+            loss != loss_ref || anvil != anvil_ref)
+          ++mismatches;
+        return impulse;
+      };
     for (unsigned int step = 0; step < scene.n_steps; ++step)
       {
         // kicks: new velocities up to 20 m/s, one node in 50 up to 400 m/s;
@@ -101,27 +124,8 @@ namespace
             u[i] += dt * v[i];
             fastest = std::max(fastest, std::abs(v[i]));
           }
-        u_ref = u, v_ref = v;
         const double anvil_before = anvil;
-        double       impulse      = planes.hold(u.data(),
-                                     v.data(),
-                                     f.data(),
-                                     dt,
-                                     u_top_old,
-                                     u_top,
-                                     loss,
-                                     anvil,
-                                     dt * fastest);
-        double       impulse_ref  = reference.hold(u_ref.data(),
-                                            v_ref.data(),
-                                            f.data(),
-                                            dt,
-                                            u_top_old,
-                                            u_top,
-                                            loss_ref,
-                                            anvil_ref,
-                                            everything);
-        compare(impulse, impulse_ref);
+        double       impulse      = hold(u_top_old, u_top, dt * fastest);
 
         // a correction of three nodes, in the step before each kick (which
         // sets new velocities) by up to 200 um
@@ -135,26 +139,7 @@ namespace
             u[2 * node + 1] += dt * dv;
             reach = std::max(reach, dt * std::abs(dv));
           }
-        u_ref = u, v_ref = v;
-        impulse += planes.hold(u.data(),
-                               v.data(),
-                               f.data(),
-                               dt,
-                               u_top_old,
-                               u_top,
-                               loss,
-                               anvil,
-                               reach);
-        impulse_ref += reference.hold(u_ref.data(),
-                                      v_ref.data(),
-                                      f.data(),
-                                      dt,
-                                      u_top_old,
-                                      u_top,
-                                      loss_ref,
-                                      anvil_ref,
-                                      everything);
-        compare(impulse, impulse_ref);
+        impulse += hold(u_top_old, u_top, reach);
         held += impulse != 0 || anvil != anvil_before;
         for (unsigned int c = 0; c < 3 * n_cells; ++c)
           {
