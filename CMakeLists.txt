@@ -9,7 +9,51 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 deal_ii_initialize_cached_variables()
 
+# Debian's deal.II hands its own package build's -g to every program built
+# with it. Debug information does not change the code, but it adds 100 MB
+# to each precompiled header and makes every compile slower (a test program
+# 8.6 -> 4.9 s, doc/benchmark.md, Build). Kept only when asked for.
+option(PBX_DEBUG_INFO "Keep debug information (-g) in Release builds" OFF)
+if(NOT PBX_DEBUG_INFO)
+  string(REGEX REPLACE "(^| )-g( |$)" " " DEAL_II_CXX_FLAGS "${DEAL_II_CXX_FLAGS}")
+endif()
+
 project(pbx-cfem CXX)
+
+# What pbx-cfem does not use of deal.II's dependencies is left out of every
+# compile and link (doc/benchmark.md, Build):
+# * Every deal.II header starts with config.h, which includes Open MPI's C++
+#   bindings (1 s per translation unit) and, through numbers.h, the whole of
+#   Trilinos' Sacado (automatic differentiation, 3 s per translation unit
+#   and an eighth of the precompiled headers). Open MPI's own switch leaves
+#   out the bindings; Sacado's include guard, defined beforehand, leaves out
+#   Sacado. A deal.II header that needed Sacado would stop the compile with
+#   an error, not change what it compiles.
+# * deal.II's target hands every program it links all 220 libraries deal.II
+#   was built with (Trilinos, PETSc, MUMPS, ...), which the linker opens one
+#   by one. The programs here call deal.II, Teuchos' core, MPI, HDF5, TBB,
+#   Boost, zlib and PETSc (whose headers count MPI calls) directly;
+#   libdeal.ii loads the rest at run time. A call into another one fails
+#   the link with an undefined reference.
+option(PBX_LEAN_DEAL_II
+  "Leave Open MPI's C++ bindings, Sacado and the libraries pbx-cfem does not call out of its compiles and links" ON)
+if(PBX_LEAN_DEAL_II)
+  string(APPEND DEAL_II_CXX_FLAGS " -DOMPI_SKIP_MPICXX -DSACADO_HPP")
+  if(NOT DEAL_II_TARGET_CONFIG_INCLUDED)
+    include(${DEAL_II_TARGET_CONFIG})
+    set(DEAL_II_TARGET_CONFIG_INCLUDED TRUE)
+  endif()
+  foreach(_deal_ii ${DEAL_II_TARGET_DEBUG} ${DEAL_II_TARGET_RELEASE})
+    get_target_property(_libraries ${_deal_ii} INTERFACE_LINK_LIBRARIES)
+    set(_called)
+    foreach(_library ${_libraries})
+      if(_library MATCHES "/lib(tbb|trilinos_teuchoscore|boost_[a-z_]+|mpi|z|hdf5|petsc)\\.so[.0-9]*$")
+        list(APPEND _called ${_library})
+      endif()
+    endforeach()
+    set_target_properties(${_deal_ii} PROPERTIES INTERFACE_LINK_LIBRARIES "${_called}")
+  endforeach()
+endif()
 
 # The core library: every model, the mesh, the solver and the output.
 # Shared, because models register themselves in static initializers.
@@ -62,6 +106,13 @@ set(PBX_SOURCES
   source/postprocess/summary.cc
   )
 add_library(pbx-core SHARED ${PBX_SOURCES})
+# Compiled in batches of six sources: each batch loads the precompiled
+# header once (the library's clean build 125 -> 72 s on two cores; a change
+# to one source recompiles its batch).
+option(PBX_UNITY_BUILD "Compile the core library in batches of six sources" ON)
+if(PBX_UNITY_BUILD)
+  set_target_properties(pbx-core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+endif()
 # The deal.II headers most translation units parse, compiled once.
 if(COMMAND target_precompile_headers)
   target_precompile_headers(pbx-core PRIVATE

@@ -7,6 +7,22 @@ endif()
 add_subdirectory(unit)
 add_subdirectory(app)
 
+# Everything the tests run, in one target: `make -j2 test-programs` builds
+# the test programs side by side and alongside the library (targets named
+# one by one on make's command line are built one after the other).
+add_custom_target(test-programs)
+get_property(_targets DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
+add_dependencies(test-programs ${_targets})
+foreach(_dir unit app)
+  get_property(_targets DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}
+    PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(_target ${_targets})
+    if(_target MATCHES "\\.(release|debug)$")
+      add_dependencies(test-programs ${_target})
+    endif()
+  endforeach()
+endforeach()
+
 # The checked-in parameter reference is what the program prints.
 add_test(NAME doc/parameters_reference
   COMMAND sh -c "$<TARGET_FILE:pbx-cfem> --print-parameters | diff -u ${CMAKE_SOURCE_DIR}/doc/parameters.prm -")

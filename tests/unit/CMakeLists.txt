@@ -6,15 +6,25 @@ deal_ii_pickup_tests()
 # headers, which take most of its compile time. Built once with pch_host.cc,
 # with the flags of the test programs.
 if(COMMAND target_precompile_headers)
+  # Not linked with pbx-core, so that its header is built while the
+  # library compiles.
   add_executable(pch-host EXCLUDE_FROM_ALL pch_host.cc)
   deal_ii_setup_target(pch-host)
-  target_link_libraries(pch-host pbx-core)
+  target_include_directories(pch-host PRIVATE ${CMAKE_SOURCE_DIR}/include)
   target_precompile_headers(pch-host PRIVATE
     <pbx/solver/simulation.h> <deal.II/base/mpi.h> <iostream> <string>)
   get_property(_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
   foreach(_target ${_targets})
     if(_target MATCHES "\\.(release|debug)$")
       target_precompile_headers(${_target} REUSE_FROM pch-host)
+      # The harness's empty interrupt_guard.cc would load the 560 MB header
+      # for nothing (4 s).
+      get_target_property(_sources ${_target} SOURCES)
+      foreach(_source ${_sources})
+        if(_source MATCHES "interrupt_guard\\.cc$")
+          set_source_files_properties(${_source} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+        endif()
+      endforeach()
     endif()
   endforeach()
 endif()
