@@ -107,7 +107,7 @@ set(PBX_SOURCES
   )
 add_library(pbx-core SHARED ${PBX_SOURCES})
 # Compiled in batches of six sources: each batch loads the precompiled
-# header once (the library's clean build 125 -> 72 s on two cores; a change
+# header once (the library's clean build 129 -> 72 s on two cores; a change
 # to one source recompiles its batch).
 option(PBX_UNITY_BUILD "Compile the core library in batches of six sources" ON)
 if(PBX_UNITY_BUILD)
