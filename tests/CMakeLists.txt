@@ -4,24 +4,15 @@ find_program(NUMDIFF_EXECUTABLE NAMES numdiff)
 if(NOT NUMDIFF_EXECUTABLE)
   message(FATAL_ERROR "numdiff is needed for the tests (apt-get install numdiff)")
 endif()
-add_subdirectory(unit)
-add_subdirectory(app)
-
 # Everything the tests run, in one target: `make -j2 test-programs` builds
 # the test programs side by side and alongside the library (targets named
-# one by one on make's command line are built one after the other).
+# one by one on make's command line are built one after the other). The
+# test programs add themselves (unit/CMakeLists.txt).
 add_custom_target(test-programs)
 get_property(_targets DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
 add_dependencies(test-programs ${_targets})
-foreach(_dir unit app)
-  get_property(_targets DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}
-    PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(_target ${_targets})
-    if(_target MATCHES "\\.(release|debug)$")
-      add_dependencies(test-programs ${_target})
-    endif()
-  endforeach()
-endforeach()
+add_subdirectory(unit)
+add_subdirectory(app)
 
 # The checked-in parameter reference is what the program prints.
 add_test(NAME doc/parameters_reference
