@@ -25,6 +25,8 @@ namespace pbx
                      p.critical_tangential_separation)
       , k0(p.initial_stiffness())
       , phi0(p.fracture_energy())
+      , undamaged_secant(p.maximum_traction * (1. - p.eta0) /
+                         (p.eta0 * (1. - p.eta0)))
     {
       AssertThrow(p.critical_normal_separation > 0 &&
                     p.critical_tangential_separation > 0 &&

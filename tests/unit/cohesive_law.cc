@@ -3,7 +3,9 @@
 // tractions, integrated along the path, equals Phi0 and equals the law's
 // dissipated_energy); unloading returns along the secant to the origin;
 // reloading dissipates nothing until lambda_max is exceeded; compression
-// follows the intact stiffness K0.
+// follows the intact stiffness K0. The law's shortcut inside the elastic
+// range (no square root) gives the same numbers to the bit as lambda
+// compared with eta, right up to lambda = eta.
 
 #include <pbx/cohesive/bilinear_law.h>
 
@@ -43,6 +45,42 @@ namespace
         tt_old = tt;
       }
     return work;
+  }
+
+  /** The law as written with lambda (doc/theory.md), for comparison. */
+  void
+  reference_traction(const BilinearParameters &p,
+                     const double              dn,
+                     const double              dt,
+                     double                   &lambda_max,
+                     double                   &tn,
+                     double                   &tt)
+  {
+    tn = tt = 0;
+    if (lambda_max >= 1.)
+      return;
+    const double a      = dn * (1. / p.critical_normal_separation);
+    const double b      = dt * (1. / p.critical_tangential_separation);
+    const double lambda = dn >= 0 ? std::sqrt(a * a + b * b) : std::abs(b);
+    const double eta    = lambda_max > p.eta0 ? lambda_max : p.eta0;
+    double       sigma_over_lambda;
+    if (lambda <= eta)
+      sigma_over_lambda =
+        p.maximum_traction * (1. - eta) / (eta * (1. - p.eta0));
+    else if (lambda < 1.)
+      {
+        lambda_max = lambda;
+        sigma_over_lambda =
+          p.maximum_traction * (1. - lambda) / (lambda * (1. - p.eta0));
+      }
+    else
+      {
+        lambda_max = lambda;
+        return;
+      }
+    tn = dn >= 0 ? sigma_over_lambda * a : p.initial_stiffness() * dn;
+    tt = sigma_over_lambda *
+         (p.critical_normal_separation / p.critical_tangential_separation) * b;
   }
 } // namespace
 
@@ -147,6 +185,37 @@ main()
                              p.critical_normal_separation /
                              p.critical_tangential_separation) < 1e-12,
           "shear under compression softens with lambda = |dt/dtc|");
+  }
+  // The elastic shortcut against the law written with lambda: separations
+  // within a few rounding errors of lambda = eta, undamaged and damaged,
+  // in tension (lambda = |(a, b)|) and in compression (lambda = |b|).
+  {
+    unsigned int n_samples = 0, n_differ = 0, n_elastic = 0;
+    for (const double eta : {p.eta0, 0.3, 0.77})
+      for (unsigned int k = 0; k < 64; ++k)
+        {
+          const double angle = 2 * M_PI * (k + 0.37) / 64;
+          for (int ulps = -60; ulps <= 60; ++ulps)
+            {
+              const double scale = eta * (1 + ulps * 0.5e-16);
+              const double dn =
+                scale * std::cos(angle) * p.critical_normal_separation;
+              const double dt =
+                scale * std::sin(angle) * p.critical_tangential_separation;
+              double lm_law = eta, lm_ref = eta, tn, tt, tn_ref, tt_ref;
+              law.traction(dn, dt, lm_law, tn, tt);
+              reference_traction(p, dn, dt, lm_ref, tn_ref, tt_ref);
+              ++n_samples;
+              n_elastic += lm_ref == eta;
+              n_differ += !(tn == tn_ref && tt == tt_ref && lm_law == lm_ref);
+            }
+        }
+    std::cout << "elastic shortcut: " << n_samples << " separations near "
+              << "lambda = eta, " << n_elastic << " elastic, " << n_differ
+              << " differ from the law written with lambda\n";
+    check(n_differ == 0 && n_elastic > 0 && n_elastic < n_samples,
+          "the elastic shortcut is the law to the bit, on both sides of "
+          "lambda = eta");
   }
   return pbx_tests::exit_code();
 }

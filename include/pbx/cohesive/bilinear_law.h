@@ -121,12 +121,21 @@ namespace pbx
             tt = 0;
             return;
           }
-        const double a      = dn * inv_dnc;
-        const double b      = dt * inv_dtc;
-        const double lambda = dn >= 0 ? std::sqrt(a * a + b * b) : std::abs(b);
-        const double eta    = lambda_max > p.eta0 ? lambda_max : p.eta0;
+        const double a   = dn * inv_dnc;
+        const double b   = dt * inv_dtc;
+        const double s2  = dn >= 0 ? a * a + b * b : b * b;
+        const double eta = lambda_max > p.eta0 ? lambda_max : p.eta0;
         double       sigma_over_lambda;
-        if (lambda <= eta)
+        // Inside the elastic range by more than round-off, lambda itself
+        // is not needed: no square root, and for an undamaged pair no
+        // division (the same numbers as through lambda <= eta below).
+        if (s2 < eta * eta * inside_by_round_off)
+          sigma_over_lambda =
+            lambda_max > p.eta0 ?
+              p.maximum_traction * (1. - eta) / (eta * (1. - p.eta0)) :
+              undamaged_secant;
+        else if (const double lambda = dn >= 0 ? std::sqrt(s2) : std::abs(b);
+                 lambda <= eta)
           sigma_over_lambda =
             p.maximum_traction * (1. - eta) / (eta * (1. - p.eta0));
         else if (lambda < 1.)
@@ -209,6 +218,13 @@ namespace pbx
       double             dnc_over_dtc;
       double             k0;
       double             phi0;
+      /** sigma / lambda of a pair that has not been damaged (Pa), the
+       * expression of traction() at eta = eta0. */
+      double undamaged_secant;
+      /** s^2 < eta^2 (1 - 1e-15) in floating point implies sqrt(s^2) < eta
+       * for s^2 = a^2 + b^2 and for s^2 = b^2, |b| (each rounding is at
+       * most 1.1e-16 relative). */
+      static constexpr double inside_by_round_off = 1 - 1e-15;
     };
 
 
