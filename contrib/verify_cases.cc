@@ -533,8 +533,12 @@ namespace
   mesh_scene(const double h, const std::string &prm_file)
   {
     pbx_tests::SimulationFromText s(
-      text_of_file(prm_file) + "subsection Geometry\n set Element size = " +
-      number(h) + "\nend\nsubsection Output\n set Test mode = true\nend\n");
+      text_of_file(prm_file) +
+      "subsection Geometry\n set Element size = " + number(h) +
+      "\nend\nsubsection Output\n set Test mode = true\nend\n"
+      // the first 3.4 us of the default scene, before its peak: the mesh
+      // study of doc/verification.md
+      "subsection Time\n set End time = 3.4e-6\nend\n");
     const double       t_end  = entry_of(s.prm, "Time", "End time");
     const double       L      = entry_of(s.prm, "Geometry", "Side length");
     const double       window = 150e-6;
