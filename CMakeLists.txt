@@ -18,6 +18,19 @@ if(NOT PBX_DEBUG_INFO)
   string(REGEX REPLACE "(^| )-g( |$)" " " DEAL_II_CXX_FLAGS "${DEAL_II_CXX_FLAGS}")
 endif()
 
+# The instruction set of the compiling machine (AVX2, AVX-512 where it has
+# them) instead of Debian's baseline x86-64 (SSE2): the binder law and the
+# face loop do the same arithmetic in fewer instructions. Multiply-adds are
+# not fused (-ffp-contract=off), so the results are the same to the bit as
+# without the option (doc/benchmark.md). A program built so runs only on
+# processors with the same instructions: turn it off to build for other
+# machines (a cluster whose compute nodes differ from the node that builds,
+# doc/cluster.md).
+option(PBX_NATIVE "Compile for the processor of the machine that builds (-march=native)" ON)
+if(PBX_NATIVE)
+  string(APPEND DEAL_II_CXX_FLAGS " -march=native -ffp-contract=off")
+endif()
+
 project(pbx-cfem CXX)
 
 # What pbx-cfem does not use of deal.II's dependencies is left out of every
@@ -106,6 +119,13 @@ set(PBX_SOURCES
   source/postprocess/summary.cc
   )
 add_library(pbx-core SHARED ${PBX_SOURCES})
+if(PBX_NATIVE)
+  # GCC 12 sees a use of an uninitialized slot in Boost.Geometry's R*-tree
+  # (its fixed heap of 17, box_index.cc) when it compiles for AVX: a false
+  # warning, silenced for that file alone, which is compiled on its own.
+  set_source_files_properties(source/microstructure/box_index.cc PROPERTIES
+    COMPILE_OPTIONS -Wno-maybe-uninitialized SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 # Compiled in batches of six sources: each batch loads the precompiled
 # header once (the library's clean build 129 -> 72 s on two cores; a change
 # to one source recompiles its batch).

@@ -7,22 +7,25 @@
 // - changing: a different temperature per cell, new in every step (a
 //   thermal step after every mechanical step).
 // Each case is timed five times over 200 steps; the fastest is printed
-// (ns per cell and step), so a busy machine shows least.
+// (ns per cell and step), so a busy machine shows least. A smaller number
+// of cells, whose history fits the caches, shows what the law costs when
+// it does not wait for memory.
 //
-// Usage: benchmark_binder
+// Usage: benchmark_binder [CELLS]
 
 #include <pbx/material/viscoelastic.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace
 {
-  constexpr std::size_t  n_cells = 12000;
   constexpr unsigned int n_steps = 200;
   constexpr double       dt      = 5.318e-10; // s
 
@@ -35,6 +38,7 @@ namespace
 
   double
   time_per_cell_step(const pbx::Material::Viscoelastic &law,
+                     const std::size_t                  n_cells,
                      const Temperatures                 case_)
   {
     const unsigned int  nh = law.n_history_values();
@@ -91,12 +95,22 @@ namespace
 } // namespace
 
 int
-main()
+main(int argc, char **argv)
 {
+  const long n_cells = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 12000;
+  if (argc > 2 || n_cells < 1 || n_cells > 10000000)
+    {
+      std::cerr << "Usage: benchmark_binder [CELLS] (1 to 10,000,000 cells; "
+                   "default 12000)\n";
+      return 1;
+    }
   const pbx::Material::Viscoelastic law(
     pbx::Material::Viscoelastic::default_parameters());
-  std::cout << "viscoelastic binder law, " << n_cells << " cells, step "
-            << dt * 1e9 << " ns (ns per cell and step, fastest of 5):\n";
+  std::cout << "viscoelastic binder law, " << n_cells << " cells ("
+            << std::fixed << std::setprecision(2)
+            << 8e-6 * law.n_history_values() * n_cells
+            << " MB of history), step " << std::setprecision(3) << dt * 1e9
+            << " ns (ns per cell and step, fastest of 5):\n";
   const char *names[] = {"uniform temperature",
                          "per-cell temperature, held",
                          "per-cell temperature, new every step"};
@@ -104,6 +118,7 @@ main()
        {Temperatures::uniform, Temperatures::held, Temperatures::changing})
     std::cout << "  " << std::left << std::setw(38)
               << names[static_cast<int>(t)] << std::fixed
-              << std::setprecision(1) << time_per_cell_step(law, t) << "\n";
+              << std::setprecision(1) << time_per_cell_step(law, n_cells, t)
+              << "\n";
   return 0;
 }
