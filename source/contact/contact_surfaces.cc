@@ -80,6 +80,10 @@ namespace pbx
        * contact. */
       constexpr double xi_tolerance = 1e-3;
 
+      /** Slaves ahead whose candidate list and position the node-to-segment
+       * loop asks the cache for. */
+      constexpr unsigned int slave_prefetch_distance = 4;
+
       /** Box of the current segment, shifted by @p dx and inflated by @p r. */
       Box
       segment_box(const double x1,
@@ -642,6 +646,15 @@ namespace pbx
       const unsigned int n_slaves = slaves.size();
       for (unsigned int s = 0; s < n_slaves; ++s)
         {
+          // Each slave's candidates are an allocation of their own, and late
+          // in a run, with most pairs released, the first load of each list
+          // and of the slave's position were where the loop waited.
+          if (s + slave_prefetch_distance < n_slaves)
+            {
+              const unsigned int ahead = s + slave_prefetch_distance;
+              __builtin_prefetch(candidates[ahead].data());
+              __builtin_prefetch(u + slaves[ahead].dofs[0]);
+            }
           Slave &sl = slaves[s];
           if ((sl.pair != invalid && !(pair_flags[sl.pair] & released_flag)) ||
               sl.dofs[0] >= n_owned)
