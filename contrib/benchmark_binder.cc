@@ -21,7 +21,6 @@
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
-#include <string>
 #include <vector>
 
 namespace
