@@ -125,19 +125,17 @@ namespace pbx
         const double b   = dt * inv_dtc;
         const double s2  = dn >= 0 ? a * a + b * b : b * b;
         const double eta = lambda_max > p.eta0 ? lambda_max : p.eta0;
-        double       sigma_over_lambda;
         // Inside the elastic range by more than round-off, lambda itself
-        // is not needed: no square root, and for an undamaged pair no
-        // division (the same numbers as through lambda <= eta below).
-        if (s2 < eta * eta * inside_by_round_off)
+        // is not needed (0 stands for it): no square root.
+        const double lambda = s2 < eta * eta * inside_by_round_off ? 0. :
+                              dn >= 0 ? std::sqrt(s2) :
+                                        std::abs(b);
+        double       sigma_over_lambda;
+        if (lambda <= eta) // an undamaged pair's is a constant: no division
           sigma_over_lambda =
             lambda_max > p.eta0 ?
               p.maximum_traction * (1. - eta) / (eta * (1. - p.eta0)) :
               undamaged_secant;
-        else if (const double lambda = dn >= 0 ? std::sqrt(s2) : std::abs(b);
-                 lambda <= eta)
-          sigma_over_lambda =
-            p.maximum_traction * (1. - eta) / (eta * (1. - p.eta0));
         else if (lambda < 1.)
           {
             lambda_max = lambda;
