@@ -31,6 +31,11 @@ if(PBX_NATIVE)
   string(APPEND DEAL_II_CXX_FLAGS " -march=native -ffp-contract=off")
 endif()
 
+# Loops marked `#pragma omp simd` (no threads: only the vectorization
+# directive) are vectorized even where -O2's cost model would not; their
+# lanes do each iteration's arithmetic exactly as the scalar loop does.
+string(APPEND DEAL_II_CXX_FLAGS " -fopenmp-simd")
+
 project(pbx-cfem CXX)
 
 # What pbx-cfem does not use of deal.II's dependencies is left out of every

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <type_traits>
 
 namespace pbx
 {
@@ -153,6 +154,7 @@ namespace pbx
         }
       slaves.push_back(s);
       candidates.emplace_back();
+      live_slaves_stale = true;
     }
 
     void
@@ -313,7 +315,7 @@ namespace pbx
               const Segment &m = segments[hit.second];
               if (m.dofs[0] == v.dofs[0] || m.dofs[2] == v.dofs[0])
                 continue;
-              candidates[s].push_back({hit.second, -image});
+              candidates[s].push_back(hit.second, -image);
             }
         }
     }
@@ -340,7 +342,7 @@ namespace pbx
               const Slave &v = slaves[hit.second];
               if (m.dofs[0] == v.dofs[0] || m.dofs[2] == v.dofs[0])
                 continue;
-              candidates[hit.second].push_back({k, image});
+              candidates[hit.second].push_back(k, image);
             }
         }
     }
@@ -549,7 +551,10 @@ namespace pbx
             {
               for (unsigned int pair = 0; pair < 2; ++pair)
                 if (flags[pair] & failed_flag)
-                  flags[pair] |= released_flag;
+                  {
+                    flags[pair] |= released_flag;
+                    live_slaves_stale = true;
+                  }
               continue;
             }
           // The face at the predicted positions.
@@ -569,6 +574,7 @@ namespace pbx
                   // has shrunk to half its length: the two nodes continue as
                   // slaves of the partner side, for good.
                   flags[pair] |= released_flag;
+                  live_slaves_stale = true;
                   continue;
                 }
               if (flags[pair] & ghost_flag)
@@ -642,26 +648,36 @@ namespace pbx
           for (unsigned int i = 0; i < 4; ++i)
             segment_ends[4 * k + i] = position(m.dofs[i], m.X[i]);
         }
-      const double      *ends     = segment_ends.data();
-      const unsigned int n_slaves = slaves.size();
-      for (unsigned int s = 0; s < n_slaves; ++s)
+      const double *ends = segment_ends.data();
+      // A slave can touch when its process owns it and it has no node pair
+      // or its pair has been released, which is for good.
+      if (live_slaves_stale)
         {
-          // Each slave's candidates are an allocation of their own, and late
+          live_slaves.clear();
+          for (unsigned int s = 0; s < slaves.size(); ++s)
+            if (slaves[s].dofs[0] < n_owned &&
+                (slaves[s].pair == invalid ||
+                 (pair_flags[slaves[s].pair] & released_flag)))
+              live_slaves.push_back(s);
+          live_slaves_stale = false;
+        }
+      const unsigned int n_live = live_slaves.size();
+      for (unsigned int i = 0; i < n_live; ++i)
+        {
+          // Each slave's candidates are allocations of their own, and late
           // in a run, with most pairs released, the first load of each list
           // and of the slave's position were where the loop waited.
-          if (s + slave_prefetch_distance < n_slaves)
+          if (i + slave_prefetch_distance < n_live)
             {
-              const unsigned int ahead = s + slave_prefetch_distance;
-              __builtin_prefetch(candidates[ahead].data());
+              const unsigned int ahead =
+                live_slaves[i + slave_prefetch_distance];
+              __builtin_prefetch(candidates[ahead].segment.data());
+              __builtin_prefetch(candidates[ahead].shift.data());
               __builtin_prefetch(u + slaves[ahead].dofs[0]);
             }
-          Slave &sl = slaves[s];
-          if ((sl.pair != invalid && !(pair_flags[sl.pair] & released_flag)) ||
-              sl.dofs[0] >= n_owned)
-            {
-              sl.master = invalid;
-              continue;
-            }
+          const unsigned int s  = live_slaves[i];
+          Slave             &sl = slaves[s];
+          // (The slaves not in the list keep master = invalid.)
           if (sl.twin < s && slaves[sl.twin].master != invalid)
             {
               sl.master = invalid;
@@ -681,44 +697,63 @@ namespace pbx
           // every segment the slave is behind, keeps a node near a corner or
           // a crack junction from being caught by a segment whose line it
           // crossed far from the material.
-          unsigned int best = invalid;
-          double best_gap = 0, best_xi = 0, bx1 = 0, by1 = 0, bex = 0, bey = 0,
-                 best_distance = std::numeric_limits<double>::max();
-          for (const Candidate &c : candidates[s])
+          // Two passes: the distances to all candidates first, in SIMD
+          // lanes (the same operations as one at a time), then the first
+          // closest.
+          const Candidates   &list         = candidates[s];
+          const unsigned int  n_candidates = list.size();
+          const unsigned int *segment      = list.segment.data();
+          const double       *shift        = list.shift.data();
+          if (candidate_distance.size() < n_candidates)
+            candidate_distance.resize(n_candidates);
+          double *const distance = candidate_distance.data();
+#pragma omp simd
+          for (unsigned int j = 0; j < n_candidates; ++j)
             {
-              const double *m  = &ends[4 * c.segment];
-              const double  x1 = m[0] + c.shift;
-              const double  y1 = m[1];
-              const double  ex = m[2] + c.shift - x1;
-              const double  ey = m[3] - y1;
-              if (onx * ey - ony * ex >= 0.)
-                continue; // not facing the slave's side
-              const double l2 = ex * ex + ey * ey;
-              const double rx = xs - x1, ry = ys - y1;
-              const double xi = (rx * ex + ry * ey) / l2;
-              const double xc = std::min(1., std::max(0., xi));
-              const double dx = rx - xc * ex, dy = ry - xc * ey;
+              const std::size_t k  = 4 * std::size_t(segment[j]);
+              const double      x1 = ends[k] + shift[j];
+              const double      y1 = ends[k + 1];
+              const double      ex = ends[k + 2] + shift[j] - x1;
+              const double      ey = ends[k + 3] - y1;
+              const double      l2 = ex * ex + ey * ey;
+              const double      rx = xs - x1, ry = ys - y1;
+              const double      xi = (rx * ex + ry * ey) / l2;
+              const double      xc = std::min(1., std::max(0., xi));
+              const double      dx = rx - xc * ex, dy = ry - xc * ey;
               // distance, and among equally close segments (a shared end)
-              // the one the slave projects into
-              const double distance =
+              // the one the slave projects into; none for a segment not
+              // facing the slave's side
+              const double d =
                 dx * dx + dy * dy +
                 (xi < -xi_tolerance || xi > 1 + xi_tolerance ? 1e-12 * l2 : 0.);
-              if (distance < best_distance)
-                {
-                  best_distance = distance;
-                  best          = c.segment;
-                  best_gap      = (rx * ey - ry * ex) / std::sqrt(l2);
-                  best_xi       = xi;
-                  bx1           = x1;
-                  by1           = y1;
-                  bex           = ex;
-                  bey           = ey;
-                }
+              distance[j] = onx * ey - ony * ex >= 0. ?
+                              std::numeric_limits<double>::max() :
+                              d;
             }
+          unsigned int closest       = invalid;
+          double       best_distance = std::numeric_limits<double>::max();
+          for (unsigned int j = 0; j < n_candidates; ++j)
+            if (distance[j] < best_distance)
+              {
+                best_distance = distance[j];
+                closest       = j;
+              }
           sl.master = invalid;
-          if (best == invalid || best_xi < -xi_tolerance ||
-              best_xi > 1 + xi_tolerance || best_gap >= 0. ||
-              best_gap < -margin)
+          if (closest == invalid)
+            continue;
+          // The closest one's geometry again, by the same operations.
+          const unsigned int best = segment[closest];
+          const double      *mb   = &ends[4 * best];
+          const double       bx1  = mb[0] + shift[closest];
+          const double       by1  = mb[1];
+          const double       bex  = mb[2] + shift[closest] - bx1;
+          const double       bey  = mb[3] - by1;
+          const double       bl2  = bex * bex + bey * bey;
+          const double       brx = xs - bx1, bry = ys - by1;
+          const double       best_xi = (brx * bex + bry * bey) / bl2;
+          const double best_gap      = (brx * bey - bry * bex) / std::sqrt(bl2);
+          if (best_xi < -xi_tolerance || best_xi > 1 + xi_tolerance ||
+              best_gap >= 0. || best_gap < -margin)
             continue;
 
           // The same gap at the start of the step.
@@ -1125,7 +1160,30 @@ namespace pbx
       archive(s.pair_order);
       archive(s.segments);
       archive(s.slaves);
-      archive(s.candidates);
+      {
+        // As (segment, shift) records, the layout of format 4.
+        struct Stored
+        {
+          unsigned int segment;
+          double       shift;
+        };
+        std::vector<std::vector<Stored>> stored;
+        if constexpr (std::is_const_v<Surfaces>)
+          for (const Candidates &list : s.candidates)
+            {
+              auto &records = stored.emplace_back();
+              for (unsigned int j = 0; j < list.size(); ++j)
+                records.push_back({list.segment[j], list.shift[j]});
+            }
+        archive(stored);
+        if constexpr (!std::is_const_v<Surfaces>)
+          {
+            s.candidates.assign(stored.size(), Candidates());
+            for (unsigned int i = 0; i < stored.size(); ++i)
+              for (const Stored &record : stored[i])
+                s.candidates[i].push_back(record.segment, record.shift);
+          }
+      }
       archive(s.slave_of_dof);
       archive(s.free_sides_added);
       archive(s.tracked_dofs);
@@ -1191,6 +1249,7 @@ namespace pbx
     ContactSurfaces::load(Checkpoint::Reader &reader)
     {
       serialize_members([&reader](auto &member) { reader.get(member); }, *this);
+      live_slaves_stale = true;
       bool with_trees;
       reader.get(with_trees);
       trees.reset();

@@ -342,10 +342,32 @@ namespace pbx
         unsigned char               phase;
       };
 
-      struct Candidate
+      /** Candidate segments of one slave, as two arrays so that the
+       * distances to all of them are computed in SIMD lanes. */
+      struct Candidates
       {
-        unsigned int segment;
-        double       shift; //!< added to the segment's x (m)
+        std::vector<unsigned int> segment;
+        std::vector<double>       shift; //!< added to the segment's x (m)
+
+        void
+        push_back(const unsigned int k, const double dx)
+        {
+          segment.push_back(k);
+          shift.push_back(dx);
+        }
+
+        void
+        clear()
+        {
+          segment.clear();
+          shift.clear();
+        }
+
+        std::size_t
+        size() const
+        {
+          return segment.size();
+        }
       };
 
       struct Slave
@@ -521,14 +543,22 @@ namespace pbx
       std::vector<unsigned int> pair_order;
 
       // Node-to-segment contact
-      std::vector<Segment>                segments;
-      std::vector<Slave>                  slaves;
-      std::vector<std::vector<Candidate>> candidates; // per slave
+      std::vector<Segment>    segments;
+      std::vector<Slave>      slaves;
+      std::vector<Candidates> candidates; // per slave
       /** Current (x1, y1, x2, y2) of every segment (m), the scratch of
        * collect_slave_constraints(). */
-      std::vector<double>                            segment_ends;
+      std::vector<double> segment_ends;
+      /** Distance of each candidate of a slave, the scratch of
+       * collect_slave_constraints(). */
+      std::vector<double>                            candidate_distance;
       std::unordered_map<unsigned int, unsigned int> slave_of_dof; // x dof
-      bool                                           free_sides_added = false;
+      /** The slaves that can be in contact (owned, without a node pair or
+       * with a released one), in their order; remade when a slave is added
+       * or a pair released. */
+      std::vector<unsigned int> live_slaves;
+      bool                      live_slaves_stale = true;
+      bool                      free_sides_added  = false;
 
       // Search
       std::unique_ptr<SearchTrees> trees;
