@@ -665,14 +665,25 @@ namespace pbx
       for (unsigned int i = 0; i < n_live; ++i)
         {
           // Each slave's candidates are allocations of their own, and late
-          // in a run, with most pairs released, the first load of each list
-          // and of the slave's position were where the loop waited.
+          // in a run, with most pairs released, the loads of each list (29
+          // entries on average, 6 cache lines) and of the slave's position
+          // were where the loop waited: all of them are prefetched four
+          // slaves ahead.
           if (i + slave_prefetch_distance < n_live)
             {
               const unsigned int ahead =
                 live_slaves[i + slave_prefetch_distance];
-              __builtin_prefetch(candidates[ahead].segment.data());
-              __builtin_prefetch(candidates[ahead].shift.data());
+              const Candidates  &next = candidates[ahead];
+              const unsigned int n    = next.size();
+              for (unsigned int j = 0; j < n; j += 8)
+                __builtin_prefetch(next.shift.data() + j);
+              for (unsigned int j = 0; j < n; j += 16)
+                __builtin_prefetch(next.segment.data() + j);
+              if (n > 0)
+                {
+                  __builtin_prefetch(next.shift.data() + n - 1);
+                  __builtin_prefetch(next.segment.data() + n - 1);
+                }
               __builtin_prefetch(u + slaves[ahead].dofs[0]);
             }
           const unsigned int s  = live_slaves[i];
