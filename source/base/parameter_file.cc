@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -300,5 +301,18 @@ namespace pbx
     if (!message.empty() && message.back() == '\n')
       result += '\n';
     return result;
+  }
+  std::string
+  exact_string(const double x)
+  {
+    for (int digits = 1;; ++digits)
+      {
+        std::ostringstream out;
+        out.precision(digits);
+        out << x;
+        // 17 significant digits always read back (IEEE double)
+        if (digits >= 17 || std::strtod(out.str().c_str(), nullptr) == x)
+          return out.str();
+      }
   }
 } // namespace pbx

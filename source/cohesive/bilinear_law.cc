@@ -1,3 +1,4 @@
+#include <pbx/base/parameter_file.h>
 #include <pbx/cohesive/bilinear_law.h>
 
 #include <deal.II/base/exceptions.h>
@@ -90,18 +91,18 @@ namespace pbx
           prm.enter_subsection(subsection_names[t]);
           prm.declare_entry(
             "Critical normal separation",
-            std::to_string(default_separation[t]),
+            exact_string(default_separation[t]),
             dealii::Patterns::Double(0),
             "Delta_nc: normal separation at which the surface fails in pure "
             "mode I. Units: m.");
           prm.declare_entry(
             "Critical tangential separation",
-            std::to_string(default_separation[t]),
+            exact_string(default_separation[t]),
             dealii::Patterns::Double(0),
             "Delta_tc: tangential separation at which the surface fails in "
             "pure mode II. Units: m.");
           prm.declare_entry("Maximum traction",
-                            std::to_string(default_traction[t]),
+                            exact_string(default_traction[t]),
                             dealii::Patterns::Double(0),
                             "T_max: peak traction of the law. Units: Pa. The "
                             "fracture energy is T_max Delta_nc / 2.");

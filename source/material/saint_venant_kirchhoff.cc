@@ -1,3 +1,4 @@
+#include <pbx/base/parameter_file.h>
 #include <pbx/material/saint_venant_kirchhoff.h>
 
 #include <deal.II/base/exceptions.h>
@@ -36,11 +37,11 @@ namespace pbx
       const double E_binder  = 9 * K * G0 / (3 * K + G0);
       const double nu_binder = (3 * K - 2 * G0) / (2 * (3 * K + G0));
       prm.declare_entry("Young's modulus",
-                        binder ? std::to_string(E_binder) : "25.325e9",
+                        binder ? exact_string(E_binder) : "25.325e9",
                         dealii::Patterns::Double(0),
                         "Young's modulus E. Units: Pa.");
       prm.declare_entry("Poisson's ratio",
-                        binder ? std::to_string(nu_binder) : "0.25",
+                        binder ? exact_string(nu_binder) : "0.25",
                         dealii::Patterns::Double(-1, 0.4999),
                         "Poisson's ratio nu (dimensionless, below 0.5).");
     }

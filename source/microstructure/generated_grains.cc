@@ -1,3 +1,4 @@
+#include <pbx/base/parameter_file.h>
 #include <pbx/microstructure/generated_grains.h>
 #include <pbx/microstructure/mesh_samples.h>
 #include <pbx/microstructure/power_diagram.h>
@@ -31,7 +32,7 @@ namespace pbx
     {
       prm.declare_entry(
         "Volume fraction",
-        std::to_string(default_volume_fraction),
+        exact_string(default_volume_fraction),
         dealii::Patterns::Double(0.01, 0.95),
         "Target grain volume (area) fraction eta, as measured on the "
         "crossed-triangle mesh of element size 'Mesh element size'. Units: "

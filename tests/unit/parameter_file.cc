@@ -7,12 +7,18 @@
 // names is found (Section/Entry or Section: Entry). A SIGTERM during run()
 // stops it with the results written and stop_signal() = SIGTERM (pbx-cfem then
 // exits with 128 + 15); summary.txt and the .pvd records are in place, no
-// partial file left.
+// partial file left. Defaults built from numbers are declared with every
+// digit: the default cohesive laws are those of the paper's Table 2 to the
+// last bit.
 
 #include <pbx/base/parameter_file.h>
+#include <pbx/cohesive/bilinear_law.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -172,6 +178,46 @@ main(int argc, char **argv)
     check(pbx::where_set("The mesh is too coarse.", declared, text, "s.prm")
             .empty(),
           "a message that names no entry: nothing");
+  }
+
+  // Defaults built from numbers keep every digit: with std::to_string the
+  // interface's 4.62 um of Table 2 was declared as "0.000005" and read as
+  // 5 um.
+  {
+    const double values[] = {4.62e-6,
+                             0.1 + 0.2,
+                             1. / 3.,
+                             5.31844e-10,
+                             2.156e9,
+                             -1e300,
+                             4.9e-324,
+                             0.,
+                             35e6};
+    bool         all      = true;
+    for (const double x : values)
+      all = all && std::strtod(pbx::exact_string(x).c_str(), nullptr) == x;
+    check(all, "exact_string() reads back to the same double");
+    check(pbx::exact_string(4.62e-6) == "4.62e-06" &&
+            pbx::exact_string(0.69) == "0.69",
+          "exact_string() writes the shortest such text");
+
+    dealii::ParameterHandler prm;
+    pbx::Cohesive::CohesiveLaws::declare_parameters(prm);
+    const pbx::Cohesive::CohesiveLaws laws(prm);
+    const double table_2[3][2] = {{5.0e-6, 100.0e6},  // grain
+                                  {10.0e-6, 38.4e6},  // matrix
+                                  {4.62e-6, 35.0e6}}; // interface
+    bool         paper         = true;
+    for (unsigned int t = 0; t < 3; ++t)
+      {
+        const auto &p = laws.law(t).parameters();
+        paper = paper && p.critical_normal_separation == table_2[t][0] &&
+                p.critical_tangential_separation == table_2[t][0] &&
+                p.maximum_traction == table_2[t][1];
+      }
+    check(paper,
+          "the default cohesive laws are those of Table 2 to the last bit "
+          "(interface: 4.62 um, 35 MPa)");
   }
 
   // A SIGTERM during a long run.

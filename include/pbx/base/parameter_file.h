@@ -61,6 +61,15 @@ namespace pbx
             const std::string &declared,
             const std::string &text,
             const std::string &file);
+
+  /**
+   * The shortest decimal text of @p x that reads back as @p x exactly, for
+   * a parameter's default built from a number: std::to_string() writes six
+   * decimals, so that 4.62e-6 would become "0.000005" and the program
+   * would run with 5e-6.
+   */
+  std::string
+  exact_string(const double x);
 } // namespace pbx
 
 #endif
