@@ -60,7 +60,8 @@ namespace pbx
     void
     FlatMesh::build(const dealii::DoFHandler<2> &dof_handler,
                     const double                 side_length,
-                    const bool                   sliding_bottom)
+                    const bool                   sliding_bottom,
+                    const bool                   stuck_top)
     {
       dealii::IndexSet relevant;
       dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
@@ -226,7 +227,11 @@ namespace pbx
                           bottom_dofs.push_back(d[1]);
                         }
                       else
-                        top_dofs.push_back(d[1]);
+                        {
+                          if (stuck_top)
+                            fixed_dofs.push_back(d[0]);
+                          top_dofs.push_back(d[1]);
+                        }
                     }
                   continue;
                 }

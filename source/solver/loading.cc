@@ -22,6 +22,14 @@ namespace pbx
         "fixed: the bottom nodes are held in x and y (the paper's rigid "
         "boundary); sliding: held in y only (and in x at x = 0), a "
         "frictionless support for a uniform uniaxial state.");
+      prm.declare_entry(
+        "Top",
+        "sliding",
+        dealii::Patterns::Selection("sliding|stuck"),
+        "sliding: the top nodes are driven in y and free in x (a "
+        "frictionless impactor); stuck: also held in x (an impactor that "
+        "grips the top surface). The paper prescribes the top velocity and "
+        "says nothing of x.");
       prm.declare_entry("Impact velocity",
                         "50",
                         dealii::Patterns::Double(),
@@ -46,6 +54,7 @@ namespace pbx
       prm.enter_subsection("Loading");
       confined            = prm.get("Lateral sides") == "confined";
       sliding_bottom      = prm.get("Bottom") == "sliding";
+      stuck_top           = prm.get("Top") == "stuck";
       impact_velocity     = prm.get_double("Impact velocity");
       ramp_time           = prm.get_double("Ramp time");
       initial_temperature = prm.get_double("Initial temperature");

@@ -295,7 +295,10 @@ namespace pbx
         set_up_memory = usage.ru_maxrss / 1024.; // kB on Linux
       }
       dof_handler.distribute_dofs(fe);
-      mesh.build(dof_handler, geometry.side_length, loading.sliding_bottom);
+      mesh.build(dof_handler,
+                 geometry.side_length,
+                 loading.sliding_bottom,
+                 loading.stuck_top);
       if (contact_laws->enabled)
         {
           std::array<Heat::ThermalProperties, 2> thermal;

@@ -134,6 +134,7 @@ namespace pbx
 
       pcout << "pbx-cfem: " << microstructure->description() << ", "
             << (loading.confined ? "confined" : "unconfined")
+            << (loading.stuck_top ? ", top stuck in x" : "")
             << ", V0 = " << loading.impact_velocity << " m/s\n"
             << "  mesh: " << geometry.n_squares << " x " << geometry.n_squares
             << " crossed squares, h = " << h * 1e6 << " um, " << n_cells

@@ -30,12 +30,14 @@ namespace pbx
       /**
        * Build from a DoFHandler with FESystem(FE_SimplexDGP<2>(1), 2). With
        * @p sliding_bottom the bottom nodes are held in y only (and in x at
-       * x = 0); otherwise in x and y.
+       * x = 0); otherwise in x and y. The top nodes are driven in y
+       * (top_dofs) and, with @p stuck_top, held in x.
        */
       void
       build(const dealii::DoFHandler<2> &dof_handler,
             const double                 side_length,
-            const bool                   sliding_bottom);
+            const bool                   sliding_bottom,
+            const bool                   stuck_top = false);
 
       /** Partitioner of displacement-like vectors (owned + ghosts). */
       std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;

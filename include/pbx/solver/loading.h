@@ -10,16 +10,18 @@ namespace pbx
     /**
      * The loading of the specimen (subsection "Loading", doc/theory.md): the
      * top surface moves down with a velocity that rises linearly to V0 over
-     * the ramp time; the bottom is fixed (or sliding); the lateral sides are
+     * the ramp time (free in x, or stuck); the bottom is fixed (or
+     * sliding); the lateral sides are
      * periodic (confined) or free (unconfined).
      */
     struct Loading
     {
       bool   confined            = true;
       bool   sliding_bottom      = false;
-      double impact_velocity     = 50;   //!< V0 (m/s)
-      double ramp_time           = 1e-6; //!< t_ramp (s)
-      double initial_temperature = 300;  //!< K
+      bool   stuck_top           = false; //!< top nodes held in x too
+      double impact_velocity     = 50;    //!< V0 (m/s)
+      double ramp_time           = 1e-6;  //!< t_ramp (s)
+      double initial_temperature = 300;   //!< K
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
