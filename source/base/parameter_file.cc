@@ -302,6 +302,7 @@ namespace pbx
       result += '\n';
     return result;
   }
+
   std::string
   exact_string(const double x)
   {

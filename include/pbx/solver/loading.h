@@ -11,8 +11,8 @@ namespace pbx
      * The loading of the specimen (subsection "Loading", doc/theory.md): the
      * top surface moves down with a velocity that rises linearly to V0 over
      * the ramp time (free in x, or stuck); the bottom is fixed (or
-     * sliding); the lateral sides are
-     * periodic (confined) or free (unconfined).
+     * sliding); the lateral sides are periodic (confined) or free
+     * (unconfined).
      */
     struct Loading
     {
