@@ -34,7 +34,9 @@ endif()
 # Loops marked `#pragma omp simd` (no threads: only the vectorization
 # directive) are vectorized even where -O2's cost model would not; their
 # lanes do each iteration's arithmetic exactly as the scalar loop does.
-string(APPEND DEAL_II_CXX_FLAGS " -fopenmp-simd")
+# Square roots do not set errno (-fno-math-errno), so that they can run in
+# such lanes; their values are the same.
+string(APPEND DEAL_II_CXX_FLAGS " -fopenmp-simd -fno-math-errno")
 
 project(pbx-cfem CXX)
 

@@ -39,9 +39,165 @@ namespace pbx
        * nodes of a face's plus side lie far from those of its minus side
        * in the vectors, and their loads stalled the loop. */
       constexpr unsigned int prefetch_distance = 8;
+
+      /** Faces evaluated side by side before their forces are added. */
+      constexpr unsigned int block_size = 64;
+
+      /**
+       * The forces of a block of faces as if each had both pairs on the
+       * elastic branch of the law, computed in SIMD lanes by the operations
+       * of FaceFrame and BilinearLaw::traction(), and which faces really
+       * do and are neither short nor turned over: add_forces() adds those
+       * from here (unless a damaged pair crosses Delta_n = 0 or has an
+       * excess traction left) and evaluates the others one by one.
+       */
+      struct ElasticBlock
+      {
+        alignas(64) double fx[2][block_size];
+        alignas(64) double fy[2][block_size];
+        alignas(64) double gx[block_size];
+        alignas(64) double gy[block_size];
+        alignas(64) double dn[2][block_size];
+        alignas(64) double recoverable[2][block_size];
+        /** 1 for a face on the elastic branch, 0 for the others. */
+        alignas(64) unsigned char elastic[block_size];
+        /** Whether any pair of the block is damaged. */
+        bool damaged = false;
+        /** The faces' displacements, tangents and states, copied to
+         * contiguous arrays first: the SIMD loop then has no gathers,
+         * which cost more than the scalar loads. */
+        alignas(64) double ud[8][block_size];
+        alignas(64) double reference[2][block_size];
+        alignas(64) double state[2][block_size];
+
+        void
+        evaluate(const Mesh::FlatMesh            &mesh,
+                 const BilinearLaw::ElasticRange *ranges,
+                 const double                    *lambda_max,
+                 const unsigned char             *turned_over,
+                 const double                    *u,
+                 const unsigned int               first,
+                 const unsigned int               n)
+        {
+          const unsigned int *dofs     = &mesh.face_dofs[8 * first];
+          const double       *tangents = &mesh.face_tangent[2 * first];
+          const double        eta0 =
+            std::min({ranges[0].eta0, ranges[1].eta0, ranges[2].eta0});
+          damaged = false;
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const unsigned int *d = dofs + 8 * i;
+              for (unsigned int j = 0; j < 8; ++j)
+                ud[j][i] = u[d[j]];
+              const std::size_t k = 2 * std::size_t(first + i);
+              for (unsigned int p = 0; p < 2; ++p)
+                {
+                  reference[p][i] = tangents[2 * i + p];
+                  state[p][i]     = lambda_max[k + p];
+                  damaged |= state[p][i] > eta0;
+                }
+            }
+          // Blocks of undamaged faces (most of them, most of the time) in
+          // lanes that need no division.
+          if (damaged)
+            evaluate_lanes<false>(mesh, ranges, turned_over, first, n);
+          else
+            evaluate_lanes<true>(mesh, ranges, turned_over, first, n);
+        }
+
+        template <bool undamaged>
+        void
+        evaluate_lanes(const Mesh::FlatMesh            &mesh,
+                       const BilinearLaw::ElasticRange *ranges,
+                       const unsigned char             *turned_over,
+                       const unsigned int               first,
+                       const unsigned int               n)
+        {
+          const double                   *weights = &mesh.face_weight[first];
+          const unsigned char            *types   = &mesh.face_type[first];
+          const unsigned char            *turned  = turned_over + first;
+          const BilinearLaw::ElasticRange r0 = ranges[0], r1 = ranges[1],
+                                          r2 = ranges[2];
+#pragma omp simd
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const unsigned int t = types[i];
+              // ranges[t] without a gather
+              const auto of_type =
+                [t](const double a, const double b, const double c) {
+                  return t == 0 ? a : t == 1 ? b : c;
+                };
+              const BilinearLaw::ElasticRange r = {
+                of_type(r0.inv_dnc, r1.inv_dnc, r2.inv_dnc),
+                of_type(r0.inv_dtc, r1.inv_dtc, r2.inv_dtc),
+                of_type(r0.k0, r1.k0, r2.k0),
+                of_type(r0.maximum_traction,
+                        r1.maximum_traction,
+                        r2.maximum_traction),
+                of_type(r0.dnc_over_dtc, r1.dnc_over_dtc, r2.dnc_over_dtc),
+                of_type(r0.eta0, r1.eta0, r2.eta0),
+                of_type(r0.undamaged_secant,
+                        r1.undamaged_secant,
+                        r2.undamaged_secant)};
+              const double T[2] = {reference[0][i], reference[1][i]};
+              const double w    = weights[i];
+              const double u0 = ud[0][i], u1 = ud[1][i], u2 = ud[2][i],
+                           u3 = ud[3][i], u4 = ud[4][i], u5 = ud[5][i],
+                           u6 = ud[6][i], u7 = ud[7][i];
+              // FaceFrame
+              double       tx         = T[0] + 0.5 * (u4 + u6 - u0 - u2);
+              double       ty         = T[1] + 0.5 * (u5 + u7 - u1 - u3);
+              const double inv_length = 1. / std::sqrt(tx * tx + ty * ty);
+              tx *= inv_length;
+              ty *= inv_length;
+              const double nx = -ty, ny = tx;
+              // FaceFrame::sides_turned_over()
+              const double mx = T[0] + u4 - u0;
+              const double my = T[1] + u5 - u1;
+              const double px = T[0] + u6 - u2;
+              const double py = T[1] + u7 - u3;
+              // (& rather than &&: no branches in the lanes)
+              bool fast = (turned[i] == 0) & (mx * px + my * py >= 0) &
+                          !(inv_length * w > 1.);
+              double     moment = 0;
+              const auto pair   = [&](const unsigned int p,
+                                    const double       minus_x,
+                                    const double       minus_y,
+                                    const double       plus_x,
+                                    const double       plus_y)
+                __attribute__((always_inline))
+              {
+                // FaceFrame::separation()
+                const double jx = plus_x - minus_x;
+                const double jy = plus_y - minus_y;
+                const double dn = jx * nx + jy * ny;
+                const double dt = jx * tx + jy * ty;
+                double       tn, tt;
+                fast &= BilinearLaw::elastic_traction<undamaged>(r,
+                                                                 state[p][i],
+                                                                 dn,
+                                                                 dt,
+                                                                 tn,
+                                                                 tt);
+                // FaceFrame::add_pair_force()
+                fx[p][i] = w * (tn * nx + tt * tx);
+                fy[p][i] = w * (tn * ny + tt * ty);
+                moment += w * (tt * dn - tn * dt);
+                this->dn[p][i]    = dn;
+                recoverable[p][i] = 0.5 * w * (tn * dn + tt * dt);
+              };
+              pair(0, u0, u1, u2, u3);
+              pair(1, u4, u5, u6, u7);
+              // FaceFrame::add_moment()
+              gx[i]      = 0.5 * moment * inv_length * nx;
+              gy[i]      = 0.5 * moment * inv_length * ny;
+              elastic[i] = fast;
+            }
+        }
+      };
     } // namespace
 
-    template <bool with_energy>
+    template <bool with_energy, bool one_by_one>
     CohesiveForces::StepEnergies
     CohesiveForces::add_forces(const Mesh::FlatMesh &mesh,
                                const CohesiveLaws   &laws,
@@ -50,104 +206,160 @@ namespace pbx
     {
       failures.clear();
       stiffest = {invalid_face, 0.};
-      StepEnergies       e;
-      const unsigned int n_faces = mesh.n_faces;
-      for (unsigned int k = 0; k < n_faces; ++k)
+      StepEnergies              e;
+      const unsigned int        n_faces = mesh.n_faces;
+      BilinearLaw::ElasticRange ranges[n_interface_types];
+      for (unsigned int t = 0; t < n_interface_types; ++t)
+        ranges[t] = laws.law(t).elastic_range();
+      ElasticBlock block;
+      for (unsigned int first = 0; first < n_faces; first += block_size)
         {
-          if (k + prefetch_distance < n_faces)
+          const unsigned int n_block = std::min(block_size, n_faces - first);
+          if (one_by_one)
+            std::fill(block.elastic, block.elastic + n_block, 0);
+          else
+            block.evaluate(mesh,
+                           ranges,
+                           lambda_max.data(),
+                           turned_over.data(),
+                           u,
+                           first,
+                           n_block);
+          for (unsigned int k = first; k < first + n_block; ++k)
             {
-              const unsigned int *ahead =
-                &mesh.face_dofs[8 * (k + prefetch_distance)];
-              for (unsigned int i = 0; i < 8; i += 2)
+              if (k + prefetch_distance < n_faces)
                 {
-                  __builtin_prefetch(u + ahead[i]);
-                  __builtin_prefetch(f + ahead[i], 1);
+                  const unsigned int *ahead =
+                    &mesh.face_dofs[8 * (k + prefetch_distance)];
+                  for (unsigned int i = 0; i < 8; i += 2)
+                    __builtin_prefetch(f + ahead[i], 1);
                 }
-            }
-          double *state = &lambda_max[2 * k];
-          if (turned_over[k] ||
-              (BilinearLaw::failed(state[0]) && BilinearLaw::failed(state[1])))
-            continue; // failed: contact's business
-          const unsigned int *d                 = &mesh.face_dofs[8 * k];
-          const double       *reference_tangent = &mesh.face_tangent[2 * k];
-          const FaceFrame     frame(u, d, reference_tangent);
-          const BilinearLaw  &law = laws.law(mesh.face_type[k]);
-          const double        w   = mesh.face_weight[k];
-          if (FaceFrame::sides_turned_over(u, d, reference_tangent))
-            {
-              turn_over(k, frame, law, w, u, d, e);
-              continue;
-            }
-          // A face shorter than half its length is watched for collapse.
-          const bool short_face = frame.inv_length * w > 1.;
-          double     traction = 0, separation = 0;
-          double     moment = 0;
-          for (unsigned int pair = 0; pair < 2; ++pair)
-            {
-              double dn, dt, tn, tt;
-              frame.separation(u, d, pair, dn, dt);
-              const double old_state = state[pair];
-              law.traction(dn, dt, state[pair], tn, tt);
-              const double law_tn = tn;
-              double      &dn_old = previous_dn[2 * k + pair];
-              double      &excess = excess_traction[2 * k + pair];
-              // The excess of the last evaluation does its second half of
-              // work over this step.
-              if (excess != 0)
+              const unsigned int i = k - first;
+              // A damaged pair with an excess traction left to work off, or
+              // that crosses Delta_n = 0, is the general path's.
+              const auto settled = [&](const unsigned int pair) {
+                const std::size_t j = 2 * std::size_t(k) + pair;
+                return excess_traction[j] == 0 &&
+                       (lambda_max[j] <=
+                          laws.law(mesh.face_type[k]).parameters().eta0 ||
+                        (previous_dn[j] < 0) == (block.dn[pair][i] < 0));
+              };
+              if (block.elastic[i] &&
+                  (!block.damaged || (settled(0) && settled(1))))
                 {
-                  e.crossing_loss += 0.5 * w * excess * (dn - dn_old);
-                  excess = 0;
-                }
-              if (old_state > law.parameters().eta0 &&
-                  !BilinearLaw::failed(state[pair]) && (dn_old < 0) != (dn < 0))
-                {
-                  // Crossing Delta_n = 0 with the law's tractions would
-                  // lose w (K0 - K_s) |dn_old dn| / 2 on closing and create
-                  // as much on opening, with K_s of the state on the
-                  // tension side.
-                  const double jump = law.compression_stiffness() -
-                                      law.tension_secant_stiffness(
-                                        dn < 0 ? old_state : state[pair]);
-                  const double kink = 0.5 * w * jump * dn_old * dn;
-                  if (dn < 0)
-                    e.crossing_loss -= kink;
-                  else
+                  // What the loop below does for such a face (no excess, no
+                  // crossing, no failure, no short face), with its numbers.
+                  // Each entry of f is loaded and stored once: the pair
+                  // force, then half the moment, added in the order of
+                  // FaceFrame::add_pair_force() and add_moment().
+                  const unsigned int *d  = &mesh.face_dofs[8 * k];
+                  previous_dn[2 * k]     = block.dn[0][i];
+                  previous_dn[2 * k + 1] = block.dn[1][i];
+                  if (with_energy)
                     {
-                      // Opening: the compression branch once more, whose
-                      // excess over the law works over this step and the
-                      // next.
-                      tn     = law.compression_stiffness() * dn;
-                      excess = tn - law_tn;
-                      e.crossing_loss +=
-                        kink + 0.5 * w * excess * (dn - dn_old);
+                      e.recoverable += block.recoverable[0][i];
+                      e.recoverable += block.recoverable[1][i];
                     }
+                  const double fx0 = block.fx[0][i], fy0 = block.fy[0][i];
+                  const double fx1 = block.fx[1][i], fy1 = block.fy[1][i];
+                  const double gx = block.gx[i], gy = block.gy[i];
+                  f[d[0]] = (f[d[0]] + fx0) + gx; // a-
+                  f[d[1]] = (f[d[1]] + fy0) + gy;
+                  f[d[2]] = (f[d[2]] - fx0) + gx; // a+
+                  f[d[3]] = (f[d[3]] - fy0) + gy;
+                  f[d[4]] = (f[d[4]] + fx1) - gx; // b-
+                  f[d[5]] = (f[d[5]] + fy1) - gy;
+                  f[d[6]] = (f[d[6]] - fx1) - gx; // b+
+                  f[d[7]] = (f[d[7]] - fy1) - gy;
+                  continue;
                 }
-              dn_old = dn;
-              if (!BilinearLaw::failed(old_state) &&
-                  BilinearLaw::failed(state[pair]))
+              double *state = &lambda_max[2 * k];
+              if (turned_over[k] || (BilinearLaw::failed(state[0]) &&
+                                     BilinearLaw::failed(state[1])))
+                continue; // failed: contact's business
+              const unsigned int *d                 = &mesh.face_dofs[8 * k];
+              const double       *reference_tangent = &mesh.face_tangent[2 * k];
+              const FaceFrame     frame(u, d, reference_tangent);
+              const BilinearLaw  &law = laws.law(mesh.face_type[k]);
+              const double        w   = mesh.face_weight[k];
+              if (FaceFrame::sides_turned_over(u, d, reference_tangent))
                 {
-                  e.released += w * law.compression_energy(dn);
-                  failures.emplace_back(k, pair);
+                  turn_over(k, frame, law, w, u, d, e);
+                  continue;
                 }
+              // A face shorter than half its length is watched for collapse.
+              const bool short_face = frame.inv_length * w > 1.;
+              double     traction = 0, separation = 0;
+              double     moment = 0;
+              for (unsigned int pair = 0; pair < 2; ++pair)
+                {
+                  double dn, dt, tn, tt;
+                  frame.separation(u, d, pair, dn, dt);
+                  const double old_state = state[pair];
+                  law.traction(dn, dt, state[pair], tn, tt);
+                  const double law_tn = tn;
+                  double      &dn_old = previous_dn[2 * k + pair];
+                  double      &excess = excess_traction[2 * k + pair];
+                  // The excess of the last evaluation does its second half of
+                  // work over this step.
+                  if (excess != 0)
+                    {
+                      e.crossing_loss += 0.5 * w * excess * (dn - dn_old);
+                      excess = 0;
+                    }
+                  if (old_state > law.parameters().eta0 &&
+                      !BilinearLaw::failed(state[pair]) &&
+                      (dn_old < 0) != (dn < 0))
+                    {
+                      // Crossing Delta_n = 0 with the law's tractions would
+                      // lose w (K0 - K_s) |dn_old dn| / 2 on closing and create
+                      // as much on opening, with K_s of the state on the
+                      // tension side.
+                      const double jump = law.compression_stiffness() -
+                                          law.tension_secant_stiffness(
+                                            dn < 0 ? old_state : state[pair]);
+                      const double kink = 0.5 * w * jump * dn_old * dn;
+                      if (dn < 0)
+                        e.crossing_loss -= kink;
+                      else
+                        {
+                          // Opening: the compression branch once more, whose
+                          // excess over the law works over this step and the
+                          // next.
+                          tn     = law.compression_stiffness() * dn;
+                          excess = tn - law_tn;
+                          e.crossing_loss +=
+                            kink + 0.5 * w * excess * (dn - dn_old);
+                        }
+                    }
+                  dn_old = dn;
+                  if (!BilinearLaw::failed(old_state) &&
+                      BilinearLaw::failed(state[pair]))
+                    {
+                      e.released += w * law.compression_energy(dn);
+                      failures.emplace_back(k, pair);
+                    }
+                  if (short_face)
+                    {
+                      traction =
+                        std::max(traction, std::abs(tn) + std::abs(tt));
+                      separation =
+                        std::max(separation, std::abs(dn) + std::abs(dt));
+                    }
+                  moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt);
+                  if (with_energy)
+                    e.recoverable += 0.5 * w * (law_tn * dn + tt * dt);
+                }
+              frame.add_moment(f, d, moment);
+              // The moment's stiffness against the penalty's.
               if (short_face)
                 {
-                  traction = std::max(traction, std::abs(tn) + std::abs(tt));
-                  separation =
-                    std::max(separation, std::abs(dn) + std::abs(dt));
+                  const double ratio = traction * frame.inv_length *
+                                       (1 + separation * frame.inv_length) /
+                                       law.compression_stiffness();
+                  if (ratio > stiffest.second)
+                    stiffest = {k, ratio};
                 }
-              moment += frame.add_pair_force(f, d, pair, w, tn, tt, dn, dt);
-              if (with_energy)
-                e.recoverable += 0.5 * w * (law_tn * dn + tt * dt);
-            }
-          frame.add_moment(f, d, moment);
-          // The moment's stiffness against the penalty's.
-          if (short_face)
-            {
-              const double ratio = traction * frame.inv_length *
-                                   (1 + separation * frame.inv_length) /
-                                   law.compression_stiffness();
-              if (ratio > stiffest.second)
-                stiffest = {k, ratio};
             }
         }
       return e;
@@ -202,6 +414,11 @@ namespace pbx
                                       const CohesiveLaws &,
                                       const double *,
                                       double *);
+    template CohesiveForces::StepEnergies
+    CohesiveForces::add_forces<true, true>(const Mesh::FlatMesh &,
+                                           const CohesiveLaws &,
+                                           const double *,
+                                           double *);
 
     std::array<double, n_interface_types>
     CohesiveForces::fracture_energy(const Mesh::FlatMesh &mesh,

@@ -191,6 +191,7 @@ main()
   // in tension (lambda = |(a, b)|) and in compression (lambda = |b|).
   {
     unsigned int n_samples = 0, n_differ = 0, n_elastic = 0;
+    unsigned int n_inside = 0, n_inside_differ = 0, n_inside_wrong = 0;
     for (const double eta : {p.eta0, 0.3, 0.77})
       for (unsigned int k = 0; k < 64; ++k)
         {
@@ -208,6 +209,35 @@ main()
               ++n_samples;
               n_elastic += lm_ref == eta;
               n_differ += !(tn == tn_ref && tt == tt_ref && lm_law == lm_ref);
+              // The elastic tractions of the face loop's SIMD blocks: where
+              // they claim the elastic branch, traction()'s.
+              const double lm = eta;
+              double       tn_e, tt_e;
+              const bool   inside =
+                BilinearLaw::elastic_traction(law.elastic_range(),
+                                              lm,
+                                              dn,
+                                              dt,
+                                              tn_e,
+                                              tt_e);
+              n_inside += inside;
+              n_inside_differ +=
+                inside && !(tn_e == tn && tt_e == tt && lm_law == eta);
+              n_inside_wrong += inside && lm_ref != eta;
+              // and its variant for undamaged pairs: the same where the
+              // pair is undamaged, never inside where it is damaged
+              double     tn_u, tt_u;
+              const bool inside_undamaged =
+                BilinearLaw::elastic_traction<true>(law.elastic_range(),
+                                                    lm,
+                                                    dn,
+                                                    dt,
+                                                    tn_u,
+                                                    tt_u);
+              n_inside_differ += eta == p.eta0 ?
+                                   inside_undamaged != inside ||
+                                     (inside && !(tn_u == tn && tt_u == tt)) :
+                                   inside_undamaged;
             }
         }
     std::cout << "elastic shortcut: " << n_samples << " separations near "
@@ -216,6 +246,22 @@ main()
     check(n_differ == 0 && n_elastic > 0 && n_elastic < n_samples,
           "the elastic shortcut is the law to the bit, on both sides of "
           "lambda = eta");
+    std::cout << "elastic_traction(): " << n_inside << " of " << n_samples
+              << " inside the elastic branch, " << n_inside_differ
+              << " differ from the law, " << n_inside_wrong
+              << " where the law damages\n";
+    double     tn_f, tt_f;
+    const bool failed_inside =
+      BilinearLaw::elastic_traction(law.elastic_range(),
+                                    1.,
+                                    1e-12,
+                                    1e-12,
+                                    tn_f,
+                                    tt_f);
+    check(n_inside_differ == 0 && n_inside_wrong == 0 && n_inside > 0 &&
+            n_inside < n_samples && !failed_inside,
+          "elastic_traction() is the law to the bit where it claims the "
+          "elastic branch");
   }
   return pbx_tests::exit_code();
 }

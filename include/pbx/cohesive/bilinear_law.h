@@ -153,6 +153,66 @@ namespace pbx
         tt = sigma_over_lambda * dnc_over_dtc * b;
       }
 
+      /**
+       * The constants of the law's elastic branch, for loops that evaluate
+       * many pairs side by side (elastic_traction()).
+       */
+      struct ElasticRange
+      {
+        double inv_dnc;          //!< 1 / Delta_nc (1/m)
+        double inv_dtc;          //!< 1 / Delta_tc (1/m)
+        double k0;               //!< compression penalty K0 (Pa/m)
+        double maximum_traction; //!< T_max (Pa)
+        double dnc_over_dtc;     //!< Delta_nc / Delta_tc (1)
+        double eta0;             //!< initial stiffness parameter (1)
+        double undamaged_secant; //!< sigma / lambda while undamaged (Pa)
+      };
+
+      ElasticRange
+      elastic_range() const
+      {
+        return {inv_dnc,
+                inv_dtc,
+                k0,
+                p.maximum_traction,
+                dnc_over_dtc,
+                p.eta0,
+                undamaged_secant};
+      }
+
+      /**
+       * The tractions (@p tn, @p tt) (Pa) of traction() at separation
+       * (@p dn, @p dt) (m) for state @p lambda_max, and whether the pair is
+       * inside its elastic branch by more than round-off (not failed,
+       * lambda below eta): where it is, the tractions are traction()'s to
+       * the bit, by the same operations, and the state does not change.
+       * Without branches, so that a loop over pairs can run in SIMD lanes.
+       * With @p undamaged, only a pair with lambda_max <= eta0 counts as
+       * inside, and no division is needed.
+       */
+      template <bool undamaged = false>
+      static inline bool
+      elastic_traction(const ElasticRange &r,
+                       const double        lambda_max,
+                       const double        dn,
+                       const double        dt,
+                       double             &tn,
+                       double             &tt)
+      {
+        const double a  = dn * r.inv_dnc;
+        const double b  = dt * r.inv_dtc;
+        const double s2 = dn >= 0 ? a * a + b * b : b * b;
+        const double eta =
+          undamaged || !(lambda_max > r.eta0) ? r.eta0 : lambda_max;
+        const double sigma_over_lambda =
+          undamaged ? r.undamaged_secant :
+                      r.maximum_traction * (1. - eta) / (eta * (1. - r.eta0));
+        tn = dn >= 0 ? sigma_over_lambda * a : r.k0 * dn;
+        tt = sigma_over_lambda * r.dnc_over_dtc * b;
+        return (s2 < eta * eta * inside_by_round_off) & (lambda_max < 1.) &
+               (!undamaged | (lambda_max <= r.eta0));
+      }
+
       /** Dissipated energy per unit area for a state lambda_max (J/m^2). */
       inline double
       dissipated_energy(const double lambda_max) const

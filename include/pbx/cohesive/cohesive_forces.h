@@ -83,8 +83,16 @@ namespace pbx
        * Add the forces of the intact faces at the displacement @p u (local
        * numbering, ghosts included) to @p f, and advance the face states.
        * With @p with_energy, also the recoverable energy.
+       *
+       * The faces go in blocks: the forces of a block's faces are first
+       * computed side by side (SIMD) as if both pairs of each were on the
+       * elastic branch of the law, and are added from there for the faces
+       * whose pairs are; every other face is evaluated on its own, with
+       * softening, failure, crossings and turn-over. Both give the same
+       * numbers to the bit; @p one_by_one evaluates every face on its own
+       * (for tests).
        */
-      template <bool with_energy>
+      template <bool with_energy, bool one_by_one = false>
       StepEnergies
       add_forces(const Mesh::FlatMesh &mesh,
                  const CohesiveLaws   &laws,
