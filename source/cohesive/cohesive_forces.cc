@@ -61,8 +61,10 @@ namespace pbx
         alignas(64) double recoverable[2][block_size];
         /** 1 for a face on the elastic branch, 0 for the others. */
         alignas(64) unsigned char elastic[block_size];
-        /** Whether any pair of the block is damaged. */
-        bool damaged = false;
+        /** 1 for a face with a damaged pair that has not failed. */
+        alignas(64) unsigned char damaged[block_size];
+        /** Whether any face of the block has one. */
+        bool any_damaged = false;
         /** The faces' displacements, tangents and states, copied to
          * contiguous arrays first: the SIMD loop then has no gathers,
          * which cost more than the scalar loads. */
@@ -83,23 +85,25 @@ namespace pbx
           const double       *tangents = &mesh.face_tangent[2 * first];
           const double        eta0 =
             std::min({ranges[0].eta0, ranges[1].eta0, ranges[2].eta0});
-          damaged = false;
+          any_damaged = false;
           for (unsigned int i = 0; i < n; ++i)
             {
               const unsigned int *d = dofs + 8 * i;
               for (unsigned int j = 0; j < 8; ++j)
                 ud[j][i] = u[d[j]];
               const std::size_t k = 2 * std::size_t(first + i);
+              damaged[i]          = 0;
               for (unsigned int p = 0; p < 2; ++p)
                 {
                   reference[p][i] = tangents[2 * i + p];
                   state[p][i]     = lambda_max[k + p];
-                  damaged |= state[p][i] > eta0;
+                  damaged[i] |= state[p][i] > eta0 && state[p][i] < 1.;
                 }
+              any_damaged |= damaged[i];
             }
-          // Blocks of undamaged faces (most of them, most of the time) in
-          // lanes that need no division.
-          if (damaged)
+          // Blocks without a damaged pair (failed ones leave their faces
+          // to the general path) in lanes that need no division.
+          if (any_damaged)
             evaluate_lanes<false>(mesh, ranges, turned_over, first, n);
           else
             evaluate_lanes<true>(mesh, ranges, turned_over, first, n);
@@ -245,7 +249,7 @@ namespace pbx
                         (previous_dn[j] < 0) == (block.dn[pair][i] < 0));
               };
               if (block.elastic[i] &&
-                  (!block.damaged || (settled(0) && settled(1))))
+                  (!block.damaged[i] || (settled(0) && settled(1))))
                 {
                   // What the loop below does for such a face (no excess, no
                   // crossing, no failure, no short face), with its numbers.
