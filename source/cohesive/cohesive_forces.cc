@@ -241,15 +241,21 @@ namespace pbx
               const unsigned int i = k - first;
               // A damaged pair with an excess traction left to work off, or
               // that crosses Delta_n = 0, is the general path's.
-              const auto settled = [&](const unsigned int pair) {
-                const std::size_t j = 2 * std::size_t(k) + pair;
-                return excess_traction[j] == 0 &&
-                       (lambda_max[j] <=
-                          laws.law(mesh.face_type[k]).parameters().eta0 ||
-                        (previous_dn[j] < 0) == (block.dn[pair][i] < 0));
-              };
-              if (block.elastic[i] &&
-                  (!block.damaged[i] || (settled(0) && settled(1))))
+              bool settled = block.elastic[i];
+              if (settled && block.damaged[i])
+                {
+                  const double eta0 =
+                    laws.law(mesh.face_type[k]).parameters().eta0;
+                  for (unsigned int pair = 0; pair < 2; ++pair)
+                    {
+                      const std::size_t j = 2 * std::size_t(k) + pair;
+                      settled =
+                        settled && excess_traction[j] == 0 &&
+                        (lambda_max[j] <= eta0 ||
+                         (previous_dn[j] < 0) == (block.dn[pair][i] < 0));
+                    }
+                }
+              if (settled)
                 {
                   // What the loop below does for such a face (no excess, no
                   // crossing, no failure, no short face), with its numbers.
