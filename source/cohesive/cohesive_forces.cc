@@ -148,20 +148,21 @@ namespace pbx
               const double u0 = ud[0][i], u1 = ud[1][i], u2 = ud[2][i],
                            u3 = ud[3][i], u4 = ud[4][i], u5 = ud[5][i],
                            u6 = ud[6][i], u7 = ud[7][i];
-              // FaceFrame
-              double       tx         = T[0] + 0.5 * (u4 + u6 - u0 - u2);
-              double       ty         = T[1] + 0.5 * (u5 + u7 - u1 - u3);
-              const double inv_length = 1. / std::sqrt(tx * tx + ty * ty);
-              tx *= inv_length;
-              ty *= inv_length;
-              const double nx = -ty, ny = tx;
-              // FaceFrame::sides_turned_over()
-              const double mx = T[0] + u4 - u0;
-              const double my = T[1] + u5 - u1;
-              const double px = T[0] + u6 - u2;
-              const double py = T[1] + u7 - u3;
+              const FaceFrame frame(T[0], T[1], u0, u1, u2, u3, u4, u5, u6, u7);
+              const double    tx = frame.tx, ty = frame.ty, nx = frame.nx,
+                           ny = frame.ny, inv_length = frame.inv_length;
               // (& rather than &&: no branches in the lanes)
-              bool fast = (turned[i] == 0) & (mx * px + my * py >= 0) &
+              bool fast = (turned[i] == 0) &
+                          !FaceFrame::sides_turned_over(T[0],
+                                                        T[1],
+                                                        u0,
+                                                        u1,
+                                                        u2,
+                                                        u3,
+                                                        u4,
+                                                        u5,
+                                                        u6,
+                                                        u7) &
                           !(inv_length * w > 1.);
               double     moment = 0;
               const auto pair   = [&](const unsigned int p,

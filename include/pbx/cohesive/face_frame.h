@@ -52,11 +52,34 @@ namespace pbx
       inline FaceFrame(const double       *u,
                        const unsigned int *d,
                        const double       *reference_tangent)
+        : FaceFrame(reference_tangent[0],
+                    reference_tangent[1],
+                    u[d[0]],
+                    u[d[1]],
+                    u[d[2]],
+                    u[d[3]],
+                    u[d[4]],
+                    u[d[5]],
+                    u[d[6]],
+                    u[d[7]])
+      {}
+
+      /** The same from the reference tangent (@p Tx, @p Ty) and the eight
+       * displacements (a-, a+, b-, b+; x then y) as values, for loops that
+       * run in SIMD lanes. */
+      inline FaceFrame(const double Tx,
+                       const double Ty,
+                       const double u0,
+                       const double u1,
+                       const double u2,
+                       const double u3,
+                       const double u4,
+                       const double u5,
+                       const double u6,
+                       const double u7)
       {
-        tx =
-          reference_tangent[0] + 0.5 * (u[d[4]] + u[d[6]] - u[d[0]] - u[d[2]]);
-        ty =
-          reference_tangent[1] + 0.5 * (u[d[5]] + u[d[7]] - u[d[1]] - u[d[3]]);
+        tx         = Tx + 0.5 * (u4 + u6 - u0 - u2);
+        ty         = Ty + 0.5 * (u5 + u7 - u1 - u3);
         inv_length = 1. / std::sqrt(tx * tx + ty * ty);
         tx *= inv_length;
         ty *= inv_length;
@@ -78,10 +101,35 @@ namespace pbx
                         const unsigned int *d,
                         const double       *reference_tangent)
       {
-        const double mx = reference_tangent[0] + u[d[4]] - u[d[0]];
-        const double my = reference_tangent[1] + u[d[5]] - u[d[1]];
-        const double px = reference_tangent[0] + u[d[6]] - u[d[2]];
-        const double py = reference_tangent[1] + u[d[7]] - u[d[3]];
+        return sides_turned_over(reference_tangent[0],
+                                 reference_tangent[1],
+                                 u[d[0]],
+                                 u[d[1]],
+                                 u[d[2]],
+                                 u[d[3]],
+                                 u[d[4]],
+                                 u[d[5]],
+                                 u[d[6]],
+                                 u[d[7]]);
+      }
+
+      /** The same from values (the arguments of the constructor above). */
+      static inline bool
+      sides_turned_over(const double Tx,
+                        const double Ty,
+                        const double u0,
+                        const double u1,
+                        const double u2,
+                        const double u3,
+                        const double u4,
+                        const double u5,
+                        const double u6,
+                        const double u7)
+      {
+        const double mx = Tx + u4 - u0;
+        const double my = Ty + u5 - u1;
+        const double px = Tx + u6 - u2;
+        const double py = Ty + u7 - u3;
         return mx * px + my * py < 0;
       }
 
