@@ -468,29 +468,38 @@ namespace pbx
     // Constraints of the step
     // ---------------------------------------------------------------------
 
+    template <unsigned int N>
     void
-    ContactSurfaces::finish_constraint(Constraint      &c,
+    ContactSurfaces::finish_constraint(Row<N>          &c,
+                                       Record          &record,
                                        const StepState &state,
                                        const double     held)
     {
       const double *v     = slot_velocity.data();
       const double *v_old = slot_old_velocity.data();
-      c.wn_before = c.wn_old = c.wt_old = 0;
-      for (unsigned int i = 0; i < c.n_nodes; ++i)
+      const double  tx = c.tx(), ty = c.ty();
+      double        wn_before = 0, wn_old = 0, wt_old = 0;
+      for (unsigned int i = 0; i < N; ++i)
         {
           const unsigned int kx = c.node[i][0], ky = c.node[i][1];
           const double       vx = v[kx], vy = v[ky];
           const double       ox = v_old[kx], oy = v_old[ky];
-          c.wn_before += c.w[i] * (c.nx * vx + c.ny * vy);
-          c.wn_old += c.w[i] * (c.nx * ox + c.ny * oy);
-          c.wt_old += c.w[i] * (c.tx * ox + c.ty * oy);
+          const double       w = c.weight(i);
+          wn_before += w * (c.nx * vx + c.ny * vy);
+          wn_old += w * (c.nx * ox + c.ny * oy);
+          wt_old += w * (tx * ox + ty * oy);
           // k of the diagonals: the constraints at the node
-          const double one = c.w[i] != 0. ? 1. : 0.;
-          slot_impulse[kx] += one;
-          slot_impulse[ky] += one;
+          const double one = w != 0. ? 1. : 0.;
+          slot_count[kx] += one;
+          slot_count[ky] += one;
         }
+      record.wn_before = wn_before;
+      record.wn_old    = wn_old;
+      record.wt_old    = wt_old;
+      c.jn = c.jt = 0;
       // g(u* + dt dv) = g* + dt B.dv >= held
-      c.required = c.wn_before + (held - c.gap) / state.time_step;
+      c.required = wn_before + (held - record.gap) / state.time_step;
+      approach   = std::max(approach, c.required - wn_before);
     }
 
     void
@@ -511,7 +520,8 @@ namespace pbx
       slot_velocity.resize(n);
       slot_position.resize(n);
       slot_old_velocity.resize(n);
-      slot_impulse.assign(n, 0.);
+      slot_count.assign(n, 0.);
+      slot_impulse.resize(n, 0.); // zero: apply_impulses() leaves it so
       if (heat_wanted)
         slot_heat.resize(n, 0.);
       for (unsigned int k = 0; k < n; ++k)
@@ -601,26 +611,22 @@ namespace pbx
               // two pairs of the face through the turn of its mid-surface:
               // the corrector then turns the face to open one pair, which
               // the bulk undoes every step.)
-              Constraint &c = constraints.emplace_back();
-              c.n_nodes     = 2;
+              Row<2> &c      = pair_rows.emplace_back();
+              Record &record = pair_records.emplace_back();
               for (unsigned int side = 0; side < 2; ++side)
                 {
                   const unsigned int node = 2 * pair + side; // minus, plus
                   c.node[side][0]         = d[2 * node];
                   c.node[side][1]         = d[2 * node + 1];
-                  c.w[side]               = side == 0 ? -1. : 1.;
-                  c.side[side]            = side;
                 }
-              c.nx       = frame.nx;
-              c.ny       = frame.ny;
-              c.tx       = frame.tx;
-              c.ty       = frame.ty;
-              c.gap      = dn;
-              c.mu       = laws.friction_coefficient(type);
-              c.type     = type;
-              c.phase[0] = pair_phase[2 * r];
-              c.phase[1] = pair_phase[2 * r + 1];
-              finish_constraint(c, state, held);
+              c.nx            = frame.nx;
+              c.ny            = frame.ny;
+              c.mu            = laws.friction_coefficient(type);
+              record.gap      = dn;
+              record.type     = type;
+              record.phase[0] = pair_phase[2 * r];
+              record.phase[1] = pair_phase[2 * r + 1];
+              finish_constraint(c, record, state, held);
               ++n_closed_pairs;
             }
         }
@@ -782,35 +788,28 @@ namespace pbx
           if (best_gap >= held)
             continue;
 
-          Constraint  &c          = constraints.emplace_back();
-          const double l          = std::sqrt(bex * bex + bey * bey);
-          c.tx                    = bex / l;
-          c.ty                    = bey / l;
-          c.nx                    = c.ty; // outward normal of the segment
-          c.ny                    = -c.tx;
-          c.n_nodes               = 3;
-          c.node[0][0]            = sl.dofs[0];
-          c.node[0][1]            = sl.dofs[1];
-          c.node[1][0]            = m.dofs[0];
-          c.node[1][1]            = m.dofs[1];
-          c.node[2][0]            = m.dofs[2];
-          c.node[2][1]            = m.dofs[3];
-          const double weights[3] = {1., -(1 - xi), -xi};
-          for (unsigned int i = 0; i < 3; ++i)
-            {
-              c.w[i]    = weights[i];
-              c.side[i] = i > 0;
-            }
-          c.gap      = best_gap;
-          c.type     = Cohesive::interface_type(sl.phase, m.phase);
-          c.mu       = laws.friction_coefficient(c.type);
-          c.phase[0] = sl.phase;
-          c.phase[1] = m.phase;
-          sl.master  = best;
+          Row<3>      &c      = slave_rows.emplace_back();
+          Record      &record = slave_records.emplace_back();
+          const double l      = std::sqrt(bex * bex + bey * bey);
+          // the outward normal of the segment: n = (t_y, -t_x)
+          c.nx                          = bey / l;
+          c.ny                          = -(bex / l);
+          const unsigned int dofs[3][2] = {{sl.dofs[0], sl.dofs[1]},
+                                           {m.dofs[0], m.dofs[1]},
+                                           {m.dofs[2], m.dofs[3]}};
+          c.w[0]                        = 1.;
+          c.w[1]                        = -(1 - xi);
+          c.w[2]                        = -xi;
           for (unsigned int i = 0; i < 3; ++i)
             for (unsigned int k = 0; k < 2; ++k)
-              c.node[i][k] = touched_slot[c.node[i][k]];
-          finish_constraint(c, state, held);
+              c.node[i][k] = touched_slot[dofs[i][k]];
+          record.gap      = best_gap;
+          record.type     = Cohesive::interface_type(sl.phase, m.phase);
+          c.mu            = laws.friction_coefficient(record.type);
+          record.phase[0] = sl.phase;
+          record.phase[1] = m.phase;
+          sl.master       = best;
+          finish_constraint(c, record, state, held);
           ++n_closed_slaves;
         }
     }
@@ -929,29 +928,23 @@ namespace pbx
       for (const unsigned int k : prescribed_slots)
         if (slot_impulse[k] != 0. && touched[k] < n_owned)
           ledger.boundary_impulses.emplace_back(touched[k], slot_impulse[k]);
-      // the largest change in two independent maxima, not one chain
-      double             largest[2] = {0, 0};
-      const unsigned int n_slots    = touched.size();
-      double *const      impulse    = slot_impulse.data();
-      double *const      vel        = slot_velocity.data();
-      double *const      pos        = slot_position.data();
-      const double      *inverse    = slot_inverse_mass.data();
-      const auto         apply_slot = [&](const unsigned int k, double &bound) {
-        const double dv = impulse[k] * inverse[k];
-        impulse[k]      = 0;
-        vel[k] += dv;
-        pos[k] += dt * dv;
-        bound = std::max(bound, std::abs(dv));
-      };
-      unsigned int k = 0;
-      for (; k + 1 < n_slots; k += 2)
+      // In SIMD lanes (the maximum is exact in any order).
+      double             largest = 0;
+      const unsigned int n_slots = touched.size();
+      double *const      impulse = slot_impulse.data();
+      double *const      vel     = slot_velocity.data();
+      double *const      pos     = slot_position.data();
+      const double      *inverse = slot_inverse_mass.data();
+#pragma omp simd reduction(max : largest)
+      for (unsigned int k = 0; k < n_slots; ++k)
         {
-          apply_slot(k, largest[0]);
-          apply_slot(k + 1, largest[1]);
+          const double dv = impulse[k] * inverse[k];
+          impulse[k]      = 0;
+          vel[k] += dv;
+          pos[k] += dt * dv;
+          largest = std::max(largest, std::abs(dv));
         }
-      if (k < n_slots)
-        apply_slot(k, largest[0]);
-      largest_motion += dt * std::max(largest[0], largest[1]);
+      largest_motion += dt * largest;
       if (scratch.get_partitioner()->n_mpi_processes() > 1)
         {
           for (unsigned int k = 0; k < n_slots; ++k)
@@ -981,15 +974,72 @@ namespace pbx
           }
     }
 
+    template <bool set_diagonals, unsigned int N>
+    double
+    ContactSurfaces::sweep_rows(std::vector<Row<N>> &rows,
+                                const double        *v,
+                                double              *impulse) const
+    {
+      double change = 0;
+      for (Row<N> &c : rows)
+        {
+          if (set_diagonals)
+            {
+              // D = sum_i w_i^2 k_i / m_i (the class documentation)
+              double diagonal = 0;
+              for (unsigned int i = 0; i < N; ++i)
+                {
+                  const unsigned int kx = c.node[i][0], ky = c.node[i][1];
+                  diagonal += c.weight(i) * c.weight(i) *
+                              std::max(slot_count[kx] * slot_inverse_mass[kx],
+                                       slot_count[ky] * slot_inverse_mass[ky]);
+                }
+              c.diagonal         = diagonal;
+              c.inverse_diagonal = diagonal > 0 ? 1. / diagonal : 0.;
+            }
+          const double tx = c.tx(), ty = c.ty();
+          double       wn = 0, wt = 0;
+          for (unsigned int i = 0; i < N; ++i)
+            {
+              const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
+              wn += c.weight(i) * (c.nx * vx + c.ny * vy);
+              wt += c.weight(i) * (tx * vx + ty * vy);
+            }
+          // J_n >= 0 towards B.v >= required, then Coulomb |J_t| <= mu J_n
+          // against the tangential velocity.
+          const double djn =
+            std::max(-c.jn, (c.required - wn) * c.inverse_diagonal);
+          c.jn += djn;
+          const double limit = c.mu * c.jn;
+          const double jt =
+            std::min(limit, std::max(-limit, c.jt - wt * c.inverse_diagonal));
+          const double djt = jt - c.jt;
+          c.jt             = jt;
+          for (unsigned int i = 0; i < N; ++i)
+            {
+              impulse[c.node[i][0]] += c.weight(i) * (djn * c.nx + djt * tx);
+              impulse[c.node[i][1]] += c.weight(i) * (djn * c.ny + djt * ty);
+            }
+          change =
+            std::max(change,
+                     std::max(std::abs(djn), std::abs(djt)) * c.diagonal);
+        }
+      return change;
+    }
+
     void
     ContactSurfaces::correct(const StepState &state, Vector &scratch)
     {
       ledger = StepLedger();
-      constraints.clear();
+      pair_rows.clear();
+      pair_records.clear();
+      slave_rows.clear();
+      slave_records.clear();
       touched_slot.resize(scratch.locally_owned_size() +
                             scratch.get_partitioner()->n_ghost_indices(),
                           invalid);
       n_closed_pairs = n_active_slaves = n_closed_slaves = 0;
+      approach                                           = 0;
       max_penetration                                    = 0;
       largest_motion                                     = 0;
       n_heated                                           = 0;
@@ -1012,43 +1062,39 @@ namespace pbx
       state.force->zero_out_ghost_values();
       // The largest correction asked for: the scale of the sweeps'
       // tolerance, and zero if there is nothing to correct anywhere.
-      double approach = 0;
-      for (const Constraint &c : constraints)
-        approach = std::max(approach, c.required - c.wn_before);
+      // The node pairs' constraints, then the slaves', in the order of the
+      // sweeps.
+      const auto for_each_kind = [this](const auto &work) {
+        work(pair_rows, pair_records);
+        work(slave_rows, slave_records);
+      };
       approach = dealii::Utilities::MPI::max(approach, comm);
       n_sweeps = 0;
       if (approach == 0.)
         return;
 
-      // Diagonals, from S = sum over the constraints at a dof of |B| (added
-      // up in finish_constraint()), summed over the processes that see the
-      // dof.
-      std::vector<double> &sum = slot_impulse; // free until the sweeps
-      sum_shared(sum, scratch, true, [](const unsigned int, const double) {});
-      for (Constraint &c : constraints)
-        {
-          c.diagonal = 0;
-          for (unsigned int i = 0; i < c.n_nodes; ++i)
-            {
-              const unsigned int kx = c.node[i][0], ky = c.node[i][1];
-              c.diagonal += c.w[i] * c.w[i] *
-                            std::max(sum[kx] * slot_inverse_mass[kx],
-                                     sum[ky] * slot_inverse_mass[ky]);
-            }
-          c.inverse_diagonal = c.diagonal > 0 ? 1. / c.diagonal : 0.;
-        }
-      std::fill(slot_impulse.begin(), slot_impulse.end(), 0.);
+      // The constraints at each dof (added up in finish_constraint()),
+      // summed over the processes that see the dof, for the diagonals.
+      sum_shared(slot_count,
+                 scratch,
+                 true,
+                 [](const unsigned int, const double) {});
 
-      // Projected Jacobi sweeps; the pair constraints come first.
-      const double *v       = slot_velocity.data();
-      double       *impulse = slot_impulse.data();
+      // Projected Jacobi sweeps; the pair constraints come first. The first
+      // sweep sets the diagonals.
+      const double *v          = slot_velocity.data();
+      double       *impulse    = slot_impulse.data();
+      const auto    sweep_both = [&](const auto set_diagonals) {
+        // the pairs, then the slaves (in two statements: the order of the
+        // impulses' sums is fixed)
+        constexpr bool first  = decltype(set_diagonals)::value;
+        const double   change = sweep_rows<first>(pair_rows, v, impulse);
+        return std::max(change, sweep_rows<first>(slave_rows, v, impulse));
+      };
       for (unsigned int sweep = 0; sweep < laws.sweeps; ++sweep)
         {
-          double change = 0;
-          for (Constraint &c : constraints)
-            change = std::max(change,
-                              c.n_nodes == 2 ? sweep_one<2>(c, v, impulse) :
-                                               sweep_one<3>(c, v, impulse));
+          const double change = sweep == 0 ? sweep_both(std::true_type()) :
+                                             sweep_both(std::false_type());
           apply_impulses(state, scratch);
           ++n_sweeps;
           if (dealii::Utilities::MPI::max(change, comm) <=
@@ -1061,31 +1107,38 @@ namespace pbx
       // Work of the impulses, J.(v^{n+1/2,+} + v^{n-1/2,+})/2: friction
       // heat from the tangential part, the normal loss from the rest.
       const double dt = state.time_step;
-      for (const Constraint &c : constraints)
-        {
-          double wn = 0, wt = 0;
-          for (unsigned int i = 0; i < c.n_nodes; ++i)
-            {
-              const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
-              wn += c.w[i] * (c.nx * vx + c.ny * vy);
-              wt += c.w[i] * (c.tx * vx + c.ty * vy);
-            }
-          ledger.normal_loss -= 0.5 * c.jn * (wn + c.wn_old);
-          const double heat      = -0.5 * c.jt * (wt + c.wt_old);
-          const double gap_after = c.gap + dt * (wn - c.wn_before);
-          max_penetration        = std::max(max_penetration, -gap_after);
+      for_each_kind([this, v, dt](const auto &rows, const auto &records) {
+        for (unsigned int j = 0; j < rows.size(); ++j)
+          {
+            const auto   &c  = rows[j];
+            const Record &r  = records[j];
+            const double  tx = c.tx(), ty = c.ty();
+            double        wn = 0, wt = 0;
+            for (unsigned int i = 0; i < std::size(c.node); ++i)
+              {
+                const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
+                wn += c.weight(i) * (c.nx * vx + c.ny * vy);
+                wt += c.weight(i) * (tx * vx + ty * vy);
+              }
+            ledger.normal_loss -= 0.5 * c.jn * (wn + r.wn_old);
+            const double heat      = -0.5 * c.jt * (wt + r.wt_old);
+            const double gap_after = r.gap + dt * (wn - r.wn_before);
+            max_penetration        = std::max(max_penetration, -gap_after);
 
-          if (heat == 0.)
-            continue;
-          ledger.friction.add(c.type, heat);
-          if (heat_wanted)
-            {
-              double h[2];
-              partition.split(heat, c.phase[0], c.phase[1], h[0], h[1]);
-              for (unsigned int i = 0; i < c.n_nodes; ++i)
-                slot_heat[c.node[i][0]] += std::abs(c.w[i]) * h[c.side[i]];
-            }
-        }
+            if (heat == 0.)
+              continue;
+            ledger.friction.add(r.type, heat);
+            if (heat_wanted)
+              {
+                double h[2];
+                partition.split(heat, r.phase[0], r.phase[1], h[0], h[1]);
+                // node i is on side i > 0
+                for (unsigned int i = 0; i < std::size(c.node); ++i)
+                  slot_heat[c.node[i][0]] +=
+                    std::abs(c.weight(i)) * h[i > 0 ? 1 : 0];
+              }
+          }
+      });
       if (heat_wanted)
         {
           // One entry per heated node (written in place: appending one by

@@ -114,6 +114,34 @@ namespace pbx
       std::vector<std::pair<unsigned int, double>> boundary_impulses;
     };
 
+    namespace internal
+    {
+      /** Weights w_i of the gap gradient B_i = w_i n of a node-to-segment
+       * contact: 1 at the slave, -(1 - xi) and -xi at the segment's ends. */
+      template <unsigned int N>
+      struct ContactWeights
+      {
+        double w[N];
+        double
+        weight(const unsigned int i) const
+        {
+          return w[i];
+        }
+      };
+
+      /** A node pair: -1 at the minus node, +1 at the plus node; nothing to
+       * store. */
+      template <>
+      struct ContactWeights<2>
+      {
+        static constexpr double
+        weight(const unsigned int i)
+        {
+          return i == 0 ? -1. : 1.;
+        }
+      };
+    } // namespace internal
+
     /**
      * Contact and Coulomb friction on failed cohesive faces and free
      * surfaces, enforced kinematically by impulses between the position
@@ -384,36 +412,62 @@ namespace pbx
       };
 
       /**
-       * One contact of the step: up to four nodes with gap gradient
-       * B_i = w[i] n and tangent direction w[i] t.
+       * What the sweeps read and write of one contact of the step: N nodes
+       * (2 for a node pair, 3 for node-to-segment) with gap gradient
+       * B_i = w_i n and tangent direction w_i t. Only what the sweeps use,
+       * so that a network of closed cracks streams as few bytes as possible
+       * through them (80 bytes a node pair); the rest is in Record. t is n
+       * turned by a right angle, clockwise for a node pair (n = (-t_y, t_x)
+       * of Cohesive::FaceFrame) and counterclockwise for node-to-segment
+       * (the segment's outward normal n = (t_y, -t_x)).
        */
-      struct Constraint
+      template <unsigned int N>
+      struct Row : internal::ContactWeights<N>
       {
-        /** User-provided, so that constraints.emplace_back() does not zero
-         * all 192 bytes before the members below are set (only the first
-         * n_nodes entries of the arrays are ever read). */
-        Constraint()
+        /** User-provided, so that emplace_back() zeroes nothing: every
+         * member is set by collect_*_constraints() and finish_constraint(),
+         * the diagonals by the first sweep (sweep_rows()). */
+        Row()
         {}
 
-        unsigned int n_nodes = 0;
-        /** (x, y) local dof indices of each node; from finish_constraint()
-         * on, their slots in touched. */
-        unsigned int node[4][2];
-        double       w[4];
-        double       nx, ny, tx, ty;
-        double       required;     //!< smallest B.v allowed (m/s)
-        double       gap;          //!< g* (m)
-        double       diagonal = 0; //!< D of the sweeps, normal and tangential
-        double       inverse_diagonal = 0;   //!< 1/D, 0 without mass
-        double       mu;                     //!< Coulomb coefficient
-        double       jn = 0, jt = 0;         //!< accumulated impulses (N s/m)
-        double       wn_before = 0;          //!< B.v^{n+1/2,-}
-        double       wn_old = 0, wt_old = 0; //!< B.v^{n-1/2,+}
+        static constexpr double turn = N == 2 ? 1. : -1.;
+
+        double
+        tx() const
+        {
+          return turn * ny;
+        }
+
+        double
+        ty() const
+        {
+          return -turn * nx;
+        }
+
+        /** Slots of (x, y) of each node. */
+        unsigned int node[N][2];
+        double       nx, ny;
+        double       required; //!< smallest B.v allowed (m/s)
+        double       diagonal; //!< D of the sweeps, normal and tangential
+        double       inverse_diagonal; //!< 1/D, 0 without mass
+        double       mu;               //!< Coulomb coefficient
+        double       jn, jt;           //!< accumulated impulses (N s/m)
+      };
+
+      /** What is read of a contact only before and after the sweeps. */
+      struct Record
+      {
+        Record()
+        {}
+
+        double gap;       //!< g* (m)
+        double wn_before; //!< B.v^{n+1/2,-}
+        double wn_old;    //!< B.v^{n-1/2,+}
+        double wt_old;    //!< the same along t: sum_i w_i t.v_i^{n-1/2,+}
 
         unsigned char type;
-        /** Heat: side 0 or 1 of node i (which takes |w[i]| of that side's
-         * heat). */
-        unsigned char side[4];
+        /** Phases of side 0 and side 1; node i is on side i > 0 and takes
+         * |w_i| of that side's heat. */
         unsigned char phase[2];
       };
 
@@ -471,10 +525,12 @@ namespace pbx
       collect_slave_constraints(const StepState &state);
 
       /** Fill in the velocities and the requirement of the constraint just
-       * added to constraints (its nodes given by their slots), and count it
-       * at its slots for the diagonals. */
+       * added (its nodes given by their slots), and count it at its slots
+       * for the diagonals. */
+      template <unsigned int N>
       void
-      finish_constraint(Constraint      &c,
+      finish_constraint(Row<N>          &c,
+                        Record          &record,
                         const StepState &state,
                         const double     held);
 
@@ -567,8 +623,11 @@ namespace pbx
       std::unordered_map<unsigned int, unsigned int> tracked_index;
       unsigned int                                   n_rebuilds = 0;
 
-      // The step's constraints
-      std::vector<Constraint> constraints;
+      // The step's constraints: the node pairs', then the slaves', in the
+      // order of the sweeps; Row and Record of the same index go together.
+      std::vector<Row<2>> pair_rows;
+      std::vector<Row<3>> slave_rows;
+      std::vector<Record> pair_records, slave_records;
       // Every dof, owned or ghost, of a contact surface (the segments' dofs,
       // which include the slaves'), in the order the surfaces registered;
       // the constraints and the sweeps work on copies of their values in
@@ -579,44 +638,29 @@ namespace pbx
       /** Slots of prescribed components (1/m = 0): their impulses are the
        * supports' reactions. */
       std::vector<unsigned int> prescribed_slots;
-      std::vector<double>       slot_velocity, slot_position, slot_inverse_mass,
-        slot_impulse;
+      std::vector<double>       slot_velocity, slot_position, slot_inverse_mass;
+      /** Impulses of the sweep being done; zero outside the sweeps. */
+      std::vector<double> slot_impulse;
+      /** Constraints at each slot (the k_i of the diagonals). */
+      std::vector<double> slot_count;
+      /** The largest approach velocity, required - B.v^{n+1/2,-}, of the
+       * step's constraints (m/s): the scale of the sweeps' tolerance. */
+      double approach = 0;
       /** v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n of each slot. */
       std::vector<double> slot_old_velocity;
       /**
-       * One projected Jacobi update of @p c against the slot velocities
-       * @p v, its impulse changes added to @p impulse; returns the largest
-       * velocity change it asks for. N is the node count (2 for a node
-       * pair, 3 for node-to-segment), fixed so that the loop unrolls.
+       * One projected Jacobi sweep over @p rows against the slot velocities
+       * @p v, the impulse changes added to @p impulse in the order of the
+       * rows; returns the largest velocity change asked for. N is the node
+       * count (2 for a node pair, 3 for node-to-segment), fixed so that the
+       * loops over the nodes unroll. With @p set_diagonals (the first sweep)
+       * each row's diagonal is set first, from slot_count.
        */
-      template <unsigned int N>
-      static double
-      sweep_one(Constraint &c, const double *v, double *impulse)
-      {
-        double wn = 0, wt = 0;
-        for (unsigned int i = 0; i < N; ++i)
-          {
-            const double vx = v[c.node[i][0]], vy = v[c.node[i][1]];
-            wn += c.w[i] * (c.nx * vx + c.ny * vy);
-            wt += c.w[i] * (c.tx * vx + c.ty * vy);
-          }
-        // J_n >= 0 towards B.v >= required, then Coulomb |J_t| <= mu J_n
-        // against the tangential velocity.
-        const double djn =
-          std::max(-c.jn, (c.required - wn) * c.inverse_diagonal);
-        c.jn += djn;
-        const double limit = c.mu * c.jn;
-        const double jt =
-          std::min(limit, std::max(-limit, c.jt - wt * c.inverse_diagonal));
-        const double djt = jt - c.jt;
-        c.jt             = jt;
-        for (unsigned int i = 0; i < N; ++i)
-          {
-            impulse[c.node[i][0]] += c.w[i] * (djn * c.nx + djt * c.tx);
-            impulse[c.node[i][1]] += c.w[i] * (djn * c.ny + djt * c.ty);
-          }
-        return std::max(std::abs(djn), std::abs(djt)) * c.diagonal;
-      }
+      template <bool set_diagonals, unsigned int N>
+      double
+      sweep_rows(std::vector<Row<N>> &rows,
+                 const double        *v,
+                 double              *impulse) const;
 
       /** Scratch of sum_shared(). */
       std::vector<std::pair<unsigned int, double>> shared_totals;

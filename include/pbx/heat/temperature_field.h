@@ -199,8 +199,13 @@ namespace pbx
       void
       add_node_heats(const Heats &heats)
       {
-        constexpr unsigned int ahead = 32;
-        const unsigned int     n     = heats.size();
+        constexpr unsigned int ahead     = 32;
+        const unsigned int     n         = heats.size();
+        double *const          increment = heat_increment.begin();
+        // The running total in a register, not in the member, which the
+        // compiler would load and store around every entry (it may alias
+        // the increments): the same additions in the same order.
+        double added = added_heat_local;
         for (unsigned int k = 0; k < n; ++k)
           {
             if (k + 2 * ahead < n)
@@ -209,10 +214,15 @@ namespace pbx
               {
                 const unsigned int i = node_to_vertex[heats[k + ahead].dof];
                 if (i != dealii::numbers::invalid_unsigned_int)
-                  __builtin_prefetch(heat_increment.begin() + i, 1);
+                  __builtin_prefetch(increment + i, 1);
               }
-            add_node_heat(heats[k].dof, heats[k].heat);
+            const unsigned int i = node_to_vertex[heats[k].dof];
+            if (i == dealii::numbers::invalid_unsigned_int)
+              unmapped_node(heats[k].dof);
+            increment[i] += heats[k].heat;
+            added += heats[k].heat;
           }
+        added_heat_local = added;
       }
 
       /**
