@@ -181,9 +181,11 @@ namespace pbx
      * |J_t| <= mu J_n along the tangent, changes the velocity by
      * M^-1 B^T J and the position by dt times that. Constraints that share
      * nodes are solved together by a few projected Jacobi sweeps in which
-     * each constraint uses the diagonal D = sum_i |B_i| S_i / m_i with
-     * S_i = sum over the constraints at node i of |B_i| (mass splitting),
-     * so a sweep never overshoots; each sweep is one exchange of ghost
+     * each constraint uses the diagonal D = sum_i w_i^2 k_i / m_i, with
+     * w_i its weight at node i, k_i the number of constraints at node i
+     * and 1/m_i the larger inverse mass of the node's components (mass
+     * splitting; D bounds B M^-1 B^T from above, doc/contact.md), so a
+     * sweep never overshoots; each sweep is one exchange of ghost
      * contributions, and the result does not depend on the partition. The
      * sweeps start from zero impulses, so that they approach the solution
      * from below and never push a contact apart; they stop when no
@@ -535,7 +537,7 @@ namespace pbx
                         const double     held);
 
       /** Copy u, v and v^{n-1/2,+} of every slot from the state, 1/m of new
-       * ones, and zero the slot impulses. */
+       * ones, and zero the counts of the constraints at the slots. */
       void
       gather_slots(const StepState &state);
 
