@@ -1062,12 +1062,6 @@ namespace pbx
       state.force->zero_out_ghost_values();
       // The largest correction asked for: the scale of the sweeps'
       // tolerance, and zero if there is nothing to correct anywhere.
-      // The node pairs' constraints, then the slaves', in the order of the
-      // sweeps.
-      const auto for_each_kind = [this](const auto &work) {
-        work(pair_rows, pair_records);
-        work(slave_rows, slave_records);
-      };
       approach = dealii::Utilities::MPI::max(approach, comm);
       n_sweeps = 0;
       if (approach == 0.)
@@ -1106,8 +1100,9 @@ namespace pbx
 
       // Work of the impulses, J.(v^{n+1/2,+} + v^{n-1/2,+})/2: friction
       // heat from the tangential part, the normal loss from the rest.
-      const double dt = state.time_step;
-      for_each_kind([this, v, dt](const auto &rows, const auto &records) {
+      // The node pairs' constraints, then the slaves', as in the sweeps.
+      const double dt   = state.time_step;
+      const auto   work = [this, v, dt](const auto &rows, const auto &records) {
         for (unsigned int j = 0; j < rows.size(); ++j)
           {
             const auto   &c  = rows[j];
@@ -1138,7 +1133,9 @@ namespace pbx
                     std::abs(c.weight(i)) * h[i > 0 ? 1 : 0];
               }
           }
-      });
+      };
+      work(pair_rows, pair_records);
+      work(slave_rows, slave_records);
       if (heat_wanted)
         {
           // One entry per heated node (written in place: appending one by
