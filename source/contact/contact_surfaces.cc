@@ -978,7 +978,7 @@ namespace pbx
     double
     ContactSurfaces::sweep_rows(std::vector<Row<N>> &rows,
                                 const double        *v,
-                                double              *impulse) const
+                                double              *impulse)
     {
       double change = 0;
       for (Row<N> &c : rows)

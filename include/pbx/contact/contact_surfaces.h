@@ -660,9 +660,7 @@ namespace pbx
        */
       template <bool set_diagonals, unsigned int N>
       double
-      sweep_rows(std::vector<Row<N>> &rows,
-                 const double        *v,
-                 double              *impulse) const;
+      sweep_rows(std::vector<Row<N>> &rows, const double *v, double *impulse);
 
       /** Scratch of sum_shared(). */
       std::vector<std::pair<unsigned int, double>> shared_totals;

@@ -182,11 +182,7 @@ namespace pbx
       void
       add_node_heat(const unsigned int mechanical_x_dof, const double q)
       {
-        const unsigned int i = node_to_vertex[mechanical_x_dof];
-        if (i == dealii::numbers::invalid_unsigned_int)
-          unmapped_node(mechanical_x_dof);
-        heat_increment.begin()[i] += q;
-        added_heat_local += q;
+        add_node_heat(mechanical_x_dof, q, added_heat_local);
       }
 
       /**
@@ -199,9 +195,8 @@ namespace pbx
       void
       add_node_heats(const Heats &heats)
       {
-        constexpr unsigned int ahead     = 32;
-        const unsigned int     n         = heats.size();
-        double *const          increment = heat_increment.begin();
+        constexpr unsigned int ahead = 32;
+        const unsigned int     n     = heats.size();
         // The running total in a register, not in the member, which the
         // compiler would load and store around every entry (it may alias
         // the increments): the same additions in the same order.
@@ -214,13 +209,9 @@ namespace pbx
               {
                 const unsigned int i = node_to_vertex[heats[k + ahead].dof];
                 if (i != dealii::numbers::invalid_unsigned_int)
-                  __builtin_prefetch(increment + i, 1);
+                  __builtin_prefetch(heat_increment.begin() + i, 1);
               }
-            const unsigned int i = node_to_vertex[heats[k].dof];
-            if (i == dealii::numbers::invalid_unsigned_int)
-              unmapped_node(heats[k].dof);
-            increment[i] += heats[k].heat;
-            added += heats[k].heat;
+            add_node_heat(heats[k].dof, heats[k].heat, added);
           }
         added_heat_local = added;
       }
@@ -393,6 +384,20 @@ namespace pbx
       load(Checkpoint::Reader &reader);
 
     private:
+      /** add_node_heat() with the running total of the added heat in
+       * @p added. */
+      void
+      add_node_heat(const unsigned int mechanical_x_dof,
+                    const double       q,
+                    double            &added)
+      {
+        const unsigned int i = node_to_vertex[mechanical_x_dof];
+        if (i == dealii::numbers::invalid_unsigned_int)
+          unmapped_node(mechanical_x_dof);
+        heat_increment.begin()[i] += q;
+        added += q;
+      }
+
       [[noreturn]] void
       unmapped_node(const unsigned int mechanical_x_dof) const;
 
