@@ -40,12 +40,10 @@ namespace
                      const std::size_t                  n_cells,
                      const Temperatures                 case_)
   {
-    const unsigned int  nh = law.n_history_values();
-    std::vector<double> history(nh * n_cells), F(4 * n_cells),
+    std::vector<double> history(law.history_size(n_cells)), F(4 * n_cells),
       F_old(4 * n_cells), P(4 * n_cells), psi(n_cells), dissipation(n_cells),
       T(n_cells);
-    for (std::size_t c = 0; c < n_cells; ++c)
-      law.initialize_history(&history[nh * c]);
+    law.initialize_history(history.data(), n_cells);
     double best = 1e300;
     for (unsigned int repeat = 0; repeat < 5; ++repeat)
       {

@@ -25,19 +25,15 @@ namespace pbx
       for (unsigned int p = 0; p < 2; ++p)
         {
           history_begin[p] = n_history;
-          n_history += std::size_t(laws[p]->n_history_values()) *
-                       (mesh.phase_begin[p + 1] - mesh.phase_begin[p]);
+          n_history += laws[p]->history_size(mesh.phase_begin[p + 1] -
+                                             mesh.phase_begin[p]);
         }
       history.assign(n_history, 0);
       for (unsigned int p = 0; p < 2; ++p)
-        {
-          const unsigned int nh = laws[p]->n_history_values();
-          for (unsigned int c = mesh.phase_begin[p];
-               nh > 0 && c < mesh.phase_begin[p + 1];
-               ++c)
-            laws[p]->initialize_history(
-              &history[history_begin[p] + nh * (c - mesh.phase_begin[p])]);
-        }
+        if (laws[p]->n_history_values() > 0)
+          laws[p]->initialize_history(&history[history_begin[p]],
+                                      mesh.phase_begin[p + 1] -
+                                        mesh.phase_begin[p]);
     }
 
     double

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -66,26 +67,97 @@ namespace pbx
         return result;
       }
 
-      /** |s|^2 = s:s of a deviator stored as (m, d, q). */
+      /**
+       * The values of the cells of a block of the history, one per lane, as
+       * one vector (GCC's vector extensions: the processor's SIMD
+       * instructions where it has them, pairs or quadruples of narrower ones
+       * otherwise). Each lane's arithmetic is IEEE double precision, the same
+       * operations in the same order as for one cell.
+       */
+      using Lanes = double
+        __attribute__((vector_size(Viscoelastic::lanes * sizeof(double))));
+
+      inline Lanes
+      load(const double *p)
+      {
+        Lanes v;
+        std::memcpy(&v, p, sizeof(v));
+        return v;
+      }
+
+      inline void
+      store(double *p, const Lanes &v)
+      {
+        std::memcpy(p, &v, sizeof(v));
+      }
+
+      /** Lane @p l of a value: the value itself for one cell. */
       inline double
-      norm_square(const double m, const double d, const double q)
+      lane(const double v, const unsigned int)
+      {
+        return v;
+      }
+
+      inline double
+      lane(const Lanes &v, const unsigned int l)
+      {
+        return v[l];
+      }
+
+      /** The history of one cell of a block: its values, @p lanes apart. */
+      struct LaneValues
+      {
+        double *h;
+
+        double
+        get(const unsigned int j) const
+        {
+          return h[j * Viscoelastic::lanes];
+        }
+
+        void
+        set(const unsigned int j, const double v) const
+        {
+          h[j * Viscoelastic::lanes] = v;
+        }
+      };
+
+      /** The history of all cells of a block, each value one vector. */
+      struct BlockValues
+      {
+        double *h;
+
+        Lanes
+        get(const unsigned int j) const
+        {
+          return load(h + j * Viscoelastic::lanes);
+        }
+
+        void
+        set(const unsigned int j, const Lanes &v) const
+        {
+          store(h + j * Viscoelastic::lanes, v);
+        }
+      };
+
+      /** |s|^2 = s:s of a deviator stored as (m, d, q). */
+      template <typename V>
+      inline V
+      norm_square(const V &m, const V &d, const V &q)
       {
         return 6. * m * m + 2. * (d * d + q * q);
       }
 
       /** P = tau F^{-T}, in-plane, tau = (xx, yy, xy). */
+      template <typename V>
       inline void
-      first_piola(const double *F,
-                  const double  txx,
-                  const double  tyy,
-                  const double  txy,
-                  double       *P)
+      first_piola(const V *F, const V &txx, const V &tyy, const V &txy, V *P)
       {
-        const double inv_J = 1. / (F[0] * F[3] - F[1] * F[2]);
-        P[0]               = (txx * F[3] - txy * F[1]) * inv_J;
-        P[1]               = (txy * F[0] - txx * F[2]) * inv_J;
-        P[2]               = (txy * F[3] - tyy * F[1]) * inv_J;
-        P[3]               = (tyy * F[0] - txy * F[2]) * inv_J;
+        const V inv_J = 1. / (F[0] * F[3] - F[1] * F[2]);
+        P[0]          = (txx * F[3] - txy * F[1]) * inv_J;
+        P[1]          = (txy * F[0] - txx * F[2]) * inv_J;
+        P[2]          = (txy * F[3] - tyy * F[1]) * inv_J;
+        P[3]          = (tyy * F[0] - txy * F[2]) * inv_J;
       }
     } // namespace
 
@@ -319,20 +391,23 @@ namespace pbx
     unsigned int
     Viscoelastic::n_history_values() const
     {
-      return branch_index + branch_stride * n_branches;
+      return branch_index + values_per_branch * n_branches;
     }
 
 
 
     void
-    Viscoelastic::initialize_history(double *history) const
+    Viscoelastic::initialize_history(double           *history,
+                                     const std::size_t n_cells) const
     {
-      std::fill(history, history + n_history_values(), 0.);
-      history[n_active_index] = n_branches;
-      history[coefficient_temperature_index] =
-        std::numeric_limits<double>::quiet_NaN();
-      history[coefficient_step_index] =
-        std::numeric_limits<double>::quiet_NaN();
+      std::fill(history, history + history_size(n_cells), 0.);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t c = 0; c < (n_cells + lanes - 1) / lanes * lanes; ++c)
+        {
+          history[history_index(c, n_active_index)]                = n_branches;
+          history[history_index(c, coefficient_temperature_index)] = nan;
+          history[history_index(c, coefficient_step_index)]        = nan;
+        }
     }
 
 
@@ -389,108 +464,141 @@ namespace pbx
 
 
     void
-    Viscoelastic::kirchhoff_stress(const double *h, double *tau) const
+    Viscoelastic::kirchhoff_stress(const double     *history,
+                                   const std::size_t c,
+                                   double           *tau) const
     {
+      const double      *h = history + history_index(c, 0);
+      const auto         H = [h](const unsigned int j) { return h[j * lanes]; };
       const unsigned int k =
-        std::min(n_branches, static_cast<unsigned int>(h[n_active_index]));
-      double m = h[long_term_index], d = h[long_term_index + 1],
-             q          = h[long_term_index + 2];
+        std::min(n_branches, static_cast<unsigned int>(H(n_active_index)));
+      double m = H(long_term_index), d = H(long_term_index + 1),
+             q          = H(long_term_index + 2);
       const double fold = 2. * fold_viscosity[k];
-      m += fold * h[rate_index];
-      d += fold * h[rate_index + 1];
-      q += fold * h[rate_index + 2];
+      m += fold * H(rate_index);
+      d += fold * H(rate_index + 1);
+      q += fold * H(rate_index + 2);
       for (unsigned int i = 0; i < k; ++i)
         {
-          const double *s = h + branch_index + branch_stride * i;
-          m += s[0];
-          d += s[1];
-          q += s[2];
+          m += H(branch_offset(0) + i);
+          d += H(branch_offset(1) + i);
+          q += H(branch_offset(2) + i);
         }
-      tau[0] = h[hydrostatic_index] + m + d;
-      tau[1] = h[hydrostatic_index] + m - d;
+      tau[0] = H(hydrostatic_index) + m + d;
+      tau[1] = H(hydrostatic_index) + m - d;
       tau[2] = q;
-      tau[3] = h[hydrostatic_index] - 2. * m;
+      tau[3] = H(hydrostatic_index) - 2. * m;
     }
 
 
 
     double
-    Viscoelastic::stored_energy(const double *h) const
+    Viscoelastic::stored_energy(const double     *history,
+                                const std::size_t c) const
     {
-      const unsigned int k   = static_cast<unsigned int>(h[n_active_index]);
-      double             psi = h[hydrostatic_index] * h[hydrostatic_index] /
+      const double      *h = history + history_index(c, 0);
+      const auto         H = [h](const unsigned int j) { return h[j * lanes]; };
+      const unsigned int k = static_cast<unsigned int>(H(n_active_index));
+      double             psi = H(hydrostatic_index) * H(hydrostatic_index) /
                    (2. * parameters.bulk_modulus);
       if (parameters.long_term_modulus > 0)
-        psi += norm_square(h[long_term_index],
-                           h[long_term_index + 1],
-                           h[long_term_index + 2]) /
+        psi += norm_square(H(long_term_index),
+                           H(long_term_index + 1),
+                           H(long_term_index + 2)) /
                (4. * parameters.long_term_modulus);
       psi += fold_energy[k] *
-             norm_square(h[rate_index], h[rate_index + 1], h[rate_index + 2]);
+             norm_square(H(rate_index), H(rate_index + 1), H(rate_index + 2));
       for (unsigned int i = 0; i < k; ++i)
-        {
-          const double *s = h + branch_index + branch_stride * i;
-          psi += norm_square(s[0], s[1], s[2]) * inverse_four_moduli[i];
-        }
+        psi += norm_square(H(branch_offset(0) + i),
+                           H(branch_offset(1) + i),
+                           H(branch_offset(2) + i)) *
+               inverse_four_moduli[i];
       return psi;
     }
 
 
 
     double
-    Viscoelastic::accumulated_dissipation(const double *history)
+    Viscoelastic::accumulated_dissipation(const double     *history,
+                                          const std::size_t c) const
     {
-      return history[dissipation_index];
+      return history[history_index(c, dissipation_index)];
     }
 
 
 
     void
-    Viscoelastic::compute_step_coefficients(const double time_step,
-                                            const double temperature,
-                                            double      *h) const
+    Viscoelastic::compute_step_coefficients(const double  time_step,
+                                            const double *temperature,
+                                            double       *h) const
     {
-      const double reduced_step = time_step / shift_factor(temperature);
-      unsigned int n_active     = n_branches;
-      for (unsigned int i = 0; i < n_branches; ++i)
+      // Per lane: the reduced step, and the number of branches integrated
+      // one by one. x_i = reduced step / tau_i grows with i (branches by
+      // decreasing tau_i), so the folded branches (x > 40) are the last.
+      const double *const inv_times = inverse_times.data();
+      double              reduced_step[lanes];
+      unsigned int        n_active[lanes];
+      unsigned int        most_active = 0;
+      for (unsigned int l = 0; l < lanes; ++l)
         {
-          const double x = reduced_step * inverse_times[i];
-          if (parameters.fold && x > fold_threshold)
-            {
-              n_active = i;
-              break;
-            }
-          double *coefficients = h + branch_index + branch_stride * i + 3;
-          // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without cancellation
-          // for small x. Below x = 1e-4 (the slow branches) four Taylor terms
-          // are exact to round-off (remainder below x^4/24 < 5e-18) and cost
-          // no exp.
-          if (x < 1e-4)
-            {
-              coefficients[0] = 1. - x * (1. - x * (0.5 - x * (1. / 6.)));
-              coefficients[1] =
-                two_moduli[i] *
-                (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.))));
-              continue;
-            }
-          double one_minus_gamma;
-          if (x < 0.5)
-            {
-              const double em = std::expm1(-x);
-              coefficients[0] = 1. + em;
-              one_minus_gamma = -em;
-            }
-          else
-            {
-              coefficients[0] = std::exp(-x);
-              one_minus_gamma = 1. - coefficients[0];
-            }
-          coefficients[1] = two_moduli[i] * one_minus_gamma / x;
+          reduced_step[l] = time_step / shift_factor(temperature[l]);
+          n_active[l]     = n_branches;
+          if (parameters.fold)
+            for (unsigned int i = 0; i < n_branches; ++i)
+              if (reduced_step[l] * inv_times[i] > fold_threshold)
+                {
+                  n_active[l] = i;
+                  break;
+                }
+          most_active = std::max(most_active, n_active[l]);
         }
-      h[coefficient_temperature_index] = temperature;
-      h[coefficient_step_index]        = time_step;
-      h[inverse_reduced_step_index]    = 1. / reduced_step;
-      h[coefficient_n_active_index]    = n_active;
+      // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without cancellation
+      // for small x. Below x = 1e-4 (the slow branches) four Taylor terms
+      // are exact to round-off (remainder below x^4/24 < 5e-18) and cost no
+      // exp: every branch of every lane takes them, in SIMD lanes, and the
+      // branches at or above x = 1e-4 are then overwritten one by one (x is
+      // capped at 1 there, so that a folded branch's unused entries stay
+      // finite).
+      double *const       gamma     = h + branch_offset(3) * lanes;
+      double *const       stiffness = h + branch_offset(4) * lanes;
+      const double *const two_G     = two_moduli.data();
+      const Lanes         reduced   = load(reduced_step);
+      const Lanes         one       = Lanes{} + 1.;
+      for (unsigned int i = 0; i < most_active; ++i)
+        {
+          const Lanes exact = reduced * inv_times[i];
+          const Lanes x     = exact < one ? exact : one;
+          store(gamma + i * lanes, 1. - x * (1. - x * (0.5 - x * (1. / 6.))));
+          store(stiffness + i * lanes,
+                two_G[i] * (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.)))));
+        }
+      for (unsigned int l = 0; l < lanes; ++l)
+        {
+          for (unsigned int i = 0; i < n_active[l]; ++i)
+            {
+              const double x = reduced_step[l] * inv_times[i];
+              if (x < 1e-4)
+                continue;
+              double &g = gamma[i * lanes + l];
+              double  one_minus_gamma;
+              if (x < 0.5)
+                {
+                  const double em = std::expm1(-x);
+                  g               = 1. + em;
+                  one_minus_gamma = -em;
+                }
+              else
+                {
+                  g               = std::exp(-x);
+                  one_minus_gamma = 1. - g;
+                }
+              stiffness[i * lanes + l] = two_G[i] * one_minus_gamma / x;
+            }
+          h[coefficient_temperature_index * lanes + l] = temperature[l];
+          h[coefficient_step_index * lanes + l]        = time_step;
+          h[inverse_reduced_step_index * lanes + l]    = 1. / reduced_step[l];
+          h[coefficient_n_active_index * lanes + l]    = n_active[l];
+        }
     }
 
 
@@ -501,189 +609,274 @@ namespace pbx
       AssertThrow(time_step > 0,
                   dealii::ExcMessage("Bulk law " + law_name +
                                      ": the time step must be positive."));
-      const unsigned int  N              = n_branches;
-      const unsigned int  n_values       = n_history_values();
+      const unsigned int n_values = n_history_values();
+      // The lanes that round the last block up are cells at rest at the
+      // first cell's temperature; what they compute is not handed out.
+      const double identity[4] = {1., 0., 0., 1.};
+      for (std::size_t c0 = 0; c0 < batch.n_cells; c0 += lanes)
+        {
+          const unsigned int n_cells = static_cast<unsigned int>(
+            std::min<std::size_t>(lanes, batch.n_cells - c0));
+          double *const h = batch.history + c0 * n_values;
+          const double *F[lanes], *F_old[lanes];
+          double        T[lanes];
+          for (unsigned int l = 0; l < lanes; ++l)
+            {
+              const bool real = l < n_cells;
+              F[l]            = real ? batch.F + 4 * (c0 + l) : identity;
+              F_old[l]        = real ? batch.F_old + 4 * (c0 + l) : identity;
+              T[l]            = batch.temperature[c0 + (real ? l : 0)];
+            }
+
+          // Step coefficients of the block, recomputed only when the
+          // temperature of one of its cells or the step changed (a NaN key
+          // never matches).
+          bool same = true;
+          for (unsigned int l = 0; l < lanes; ++l)
+            same = same &&
+                   T[l] == h[coefficient_temperature_index * lanes + l] &&
+                   time_step == h[coefficient_step_index * lanes + l];
+          if (!same)
+            compute_step_coefficients(time_step, T, h);
+
+          // Every lane with the same branches integrated now and in the
+          // last step: all lanes side by side; otherwise one by one.
+          double       P[lanes][4], stored[lanes], dissipated[lanes];
+          const double n_active = h[coefficient_n_active_index * lanes];
+          bool         uniform  = true;
+          for (unsigned int l = 0; l < lanes; ++l)
+            uniform = uniform &&
+                      h[coefficient_n_active_index * lanes + l] == n_active &&
+                      h[n_active_index * lanes + l] == n_active;
+          if (uniform)
+            {
+              Lanes F_lanes[4], F_old_lanes[4], P_lanes[4], psi, d;
+              for (unsigned int k = 0; k < 4; ++k)
+                for (unsigned int l = 0; l < lanes; ++l)
+                  {
+                    F_lanes[k][l]     = F[l][k];
+                    F_old_lanes[k][l] = F_old[l][k];
+                  }
+              const unsigned int n = static_cast<unsigned int>(n_active);
+              integrate(F_lanes,
+                        F_old_lanes,
+                        BlockValues{h},
+                        n,
+                        n,
+                        P_lanes,
+                        psi,
+                        d);
+              for (unsigned int l = 0; l < lanes; ++l)
+                {
+                  for (unsigned int k = 0; k < 4; ++k)
+                    P[l][k] = P_lanes[k][l];
+                  stored[l]     = psi[l];
+                  dissipated[l] = d[l];
+                }
+            }
+          else
+            for (unsigned int l = 0; l < lanes; ++l)
+              {
+                const LaneValues values{h + l};
+                integrate(F[l],
+                          F_old[l],
+                          values,
+                          std::min(n_branches,
+                                   static_cast<unsigned int>(
+                                     values.get(n_active_index))),
+                          static_cast<unsigned int>(
+                            values.get(coefficient_n_active_index)),
+                          P[l],
+                          stored[l],
+                          dissipated[l]);
+              }
+
+          for (unsigned int l = 0; l < n_cells; ++l)
+            {
+              std::copy(P[l], P[l] + 4, batch.P + 4 * (c0 + l));
+              if (batch.stored_energy != nullptr)
+                batch.stored_energy[c0 + l] = stored[l];
+              if (batch.dissipation != nullptr)
+                batch.dissipation[c0 + l] = dissipated[l];
+            }
+        }
+    }
+
+
+
+    template <typename V, typename Values>
+    void
+    Viscoelastic::integrate(const V           *F,
+                            const V           *F0,
+                            const Values      &h,
+                            const unsigned int k_old,
+                            const unsigned int n_active,
+                            V                 *P,
+                            V                 &stored_energy,
+                            V                 &dissipation) const
+    {
       const double        K              = parameters.bulk_modulus;
       const double        G_inf          = parameters.long_term_modulus;
       const double        two_G_inf      = 2. * G_inf;
       const double        inv_four_G_inf = G_inf > 0 ? 0.25 / G_inf : 0.;
       const double        inv_two_K      = 0.5 / K;
       const double *const times          = parameters.relaxation_times.data();
+      const V inverse_reduced_step       = h.get(inverse_reduced_step_index);
 
-      for (std::size_t c = 0; c < batch.n_cells; ++c)
+      // Kinematics: L dt = (F - F0) Fm^{-1}, Fm = (F + F0)/2.
+      const V Fm0 = 0.5 * (F[0] + F0[0]), Fm1 = 0.5 * (F[1] + F0[1]),
+              Fm2 = 0.5 * (F[2] + F0[2]), Fm3 = 0.5 * (F[3] + F0[3]);
+      const V Jm = Fm0 * Fm3 - Fm1 * Fm2;
+      const V J  = F[0] * F[3] - F[1] * F[2];
+      for (unsigned int l = 0; l < sizeof(V) / sizeof(double); ++l)
+        if (!(lane(Jm, l) > 0 && lane(J, l) > 0))
+          {
+            AssertThrow(false,
+                        dealii::ExcMessage(
+                          "Bulk law " + law_name +
+                          ": a binder cell is inverted (det F = " +
+                          to_string(lane(J, l)) + ")."));
+          }
+      const V inv_Jm = 1. / Jm;
+      const V dF0 = F[0] - F0[0], dF1 = F[1] - F0[1], dF2 = F[2] - F0[2],
+              dF3 = F[3] - F0[3];
+      const V L0  = (dF0 * Fm3 - dF1 * Fm2) * inv_Jm;
+      const V L1  = (dF1 * Fm0 - dF0 * Fm1) * inv_Jm;
+      const V L2  = (dF2 * Fm3 - dF3 * Fm2) * inv_Jm;
+      const V L3  = (dF3 * Fm0 - dF2 * Fm1) * inv_Jm;
+
+      // D dt and its deviator as (m, d, q); the trace.
+      const V trace = L0 + L3;
+      const V em    = trace * (1. / 6.);
+      const V ed    = 0.5 * (L0 - L3);
+      const V eq    = 0.5 * (L1 + L2);
+
+      // Hughes-Winget rotation Q = (I - W dt/2)^{-1}(I + W dt/2): a rotation
+      // by phi with tan(phi/2) = W_xy dt/2; a symmetric tensor's (d, q) turn
+      // by 2 phi.
+      const V half_w  = 0.25 * (L1 - L2);
+      const V inv_n   = 1. / (1. + half_w * half_w);
+      const V cos_phi = (1. - half_w * half_w) * inv_n;
+      const V sin_phi = 2. * half_w * inv_n;
+      const V C       = cos_phi * cos_phi - sin_phi * sin_phi;
+      const V S       = 2. * cos_phi * sin_phi;
+
+      // Old and new state; psi_old and psi collect the deviatoric stored
+      // energy.
+      const V tau_H_old = h.get(hydrostatic_index);
+      const V tau_H     = tau_H_old + K * trace;
+      V       psi_old{};
+      V       psi{};
+
+      V m_old{}, d_old{}, q_old{};
+      V m{}, d{}, q{};
+      if (G_inf > 0)
         {
-          const double  T  = batch.temperature[c];
-          const double *F  = batch.F + 4 * c;
-          const double *F0 = batch.F_old + 4 * c;
-          double       *h  = batch.history + n_values * c;
-
-          // Step coefficients of the cell, recomputed only when its
-          // temperature or the step changed (a NaN key never matches).
-          if (!(T == h[coefficient_temperature_index] &&
-                time_step == h[coefficient_step_index]))
-            compute_step_coefficients(time_step, T, h);
-          const unsigned int n_active =
-            static_cast<unsigned int>(h[coefficient_n_active_index]);
-          const double inverse_reduced_step = h[inverse_reduced_step_index];
-
-          // Kinematics: L dt = (F - F0) Fm^{-1}, Fm = (F + F0)/2.
-          const double Fm0 = 0.5 * (F[0] + F0[0]), Fm1 = 0.5 * (F[1] + F0[1]),
-                       Fm2 = 0.5 * (F[2] + F0[2]), Fm3 = 0.5 * (F[3] + F0[3]);
-          const double Jm = Fm0 * Fm3 - Fm1 * Fm2;
-          const double J  = F[0] * F[3] - F[1] * F[2];
-          if (!(Jm > 0 && J > 0))
-            {
-              AssertThrow(false,
-                          dealii::ExcMessage(
-                            "Bulk law " + law_name +
-                            ": a binder cell is inverted (det F = " +
-                            to_string(J) + ")."));
-            }
-          const double inv_Jm = 1. / Jm;
-          const double dF0 = F[0] - F0[0], dF1 = F[1] - F0[1],
-                       dF2 = F[2] - F0[2], dF3 = F[3] - F0[3];
-          const double L0 = (dF0 * Fm3 - dF1 * Fm2) * inv_Jm;
-          const double L1 = (dF1 * Fm0 - dF0 * Fm1) * inv_Jm;
-          const double L2 = (dF2 * Fm3 - dF3 * Fm2) * inv_Jm;
-          const double L3 = (dF3 * Fm0 - dF2 * Fm1) * inv_Jm;
-
-          // D dt and its deviator as (m, d, q); the trace.
-          const double trace = L0 + L3;
-          const double em    = trace * (1. / 6.);
-          const double ed    = 0.5 * (L0 - L3);
-          const double eq    = 0.5 * (L1 + L2);
-
-          // Hughes-Winget rotation Q = (I - W dt/2)^{-1}(I + W dt/2): a
-          // rotation by phi with tan(phi/2) = W_xy dt/2; a symmetric
-          // tensor's (d, q) turn by 2 phi.
-          const double half_w  = 0.25 * (L1 - L2);
-          const double inv_n   = 1. / (1. + half_w * half_w);
-          const double cos_phi = (1. - half_w * half_w) * inv_n;
-          const double sin_phi = 2. * half_w * inv_n;
-          const double C       = cos_phi * cos_phi - sin_phi * sin_phi;
-          const double S       = 2. * cos_phi * sin_phi;
-
-          // Old and new state; psi_old and psi collect the deviatoric stored
-          // energy.
-          const double tau_H_old = h[hydrostatic_index];
-          const double tau_H     = tau_H_old + K * trace;
-          double       psi_old   = 0;
-          double       psi       = 0;
-
-          double m_old = 0, d_old = 0, q_old = 0;
-          double m = 0, d = 0, q = 0;
-          if (G_inf > 0)
-            {
-              double *si = h + long_term_index;
-              m_old      = si[0];
-              d_old      = si[1];
-              q_old      = si[2];
-              psi_old += norm_square(m_old, d_old, q_old) * inv_four_G_inf;
-              si[0] = m_old + two_G_inf * em;
-              si[1] = C * d_old + S * q_old + two_G_inf * ed;
-              si[2] = C * q_old - S * d_old + two_G_inf * eq;
-              m     = si[0];
-              d     = si[1];
-              q     = si[2];
-              psi += norm_square(m, d, q) * inv_four_G_inf;
-            }
-
-          // Folded branches of the last step.
-          const unsigned int k_old =
-            std::min(N, static_cast<unsigned int>(h[n_active_index]));
-          const double rm_old = h[rate_index], rd_old = h[rate_index + 1],
-                       rq_old = h[rate_index + 2];
-          {
-            const double f = 2. * fold_viscosity[k_old];
-            m_old += f * rm_old;
-            d_old += f * rd_old;
-            q_old += f * rq_old;
-            psi_old += fold_energy[k_old] * norm_square(rm_old, rd_old, rq_old);
-          }
-
-          // Branches integrated one by one.
-          for (unsigned int i = 0; i < n_active; ++i)
-            {
-              double *si = h + branch_index + branch_stride * i;
-              double  sm, sd, sq;
-              if (i < k_old)
-                {
-                  sm = si[0];
-                  sd = si[1];
-                  sq = si[2];
-                  m_old += sm;
-                  d_old += sd;
-                  q_old += sq;
-                  psi_old += norm_square(sm, sd, sq) * inverse_four_moduli[i];
-                }
-              else
-                {
-                  // Folded in the last step: its exact stress.
-                  const double f = two_moduli[i] * times[i];
-                  sm             = f * rm_old;
-                  sd             = f * rd_old;
-                  sq             = f * rq_old;
-                }
-              const double g = si[3], b = si[4];
-              sm             = g * sm + b * em;
-              const double r = C * sd + S * sq;
-              sq             = g * (C * sq - S * sd) + b * eq;
-              sd             = g * r + b * ed;
-              si[0]          = sm;
-              si[1]          = sd;
-              si[2]          = sq;
-              m += sm;
-              d += sd;
-              q += sq;
-              psi += norm_square(sm, sd, sq) * inverse_four_moduli[i];
-            }
-          // Branches stored one by one in the last step, folded now.
-          for (unsigned int i = n_active; i < k_old; ++i)
-            {
-              const double *si = h + branch_index + branch_stride * i;
-              m_old += si[0];
-              d_old += si[1];
-              q_old += si[2];
-              psi_old +=
-                norm_square(si[0], si[1], si[2]) * inverse_four_moduli[i];
-            }
-
-          // Folded branches of this step: s_i = 2 G_i tau_i dev(D dt)/dxi.
-          {
-            const double rm = em * inverse_reduced_step,
-                         rd = ed * inverse_reduced_step,
-                         rq = eq * inverse_reduced_step;
-            const double f  = 2. * fold_viscosity[n_active];
-            m += f * rm;
-            d += f * rd;
-            q += f * rq;
-            psi += fold_energy[n_active] * norm_square(rm, rd, rq);
-            h[rate_index]     = rm;
-            h[rate_index + 1] = rd;
-            h[rate_index + 2] = rq;
-            h[n_active_index] = n_active;
-          }
-          h[hydrostatic_index] = tau_H;
-
-          // Work of the step, tau_mid : D dt with tau_mid the mean of the
-          // rotated old and the new stress. Its hydrostatic part equals the
-          // change of (tau^H)^2/(2K) exactly and is left out of both.
-          const double m_rot = m_old;
-          const double d_rot = C * d_old + S * q_old;
-          const double q_rot = C * q_old - S * d_old;
-          const double work =
-            3. * (m_rot + m) * em + (d_rot + d) * ed + (q_rot + q) * eq;
-          const double psi_deviatoric = psi;
-          psi += tau_H * tau_H * inv_two_K;
-          first_piola(F, tau_H + m + d, tau_H + m - d, q, batch.P + 4 * c);
-          const double dissipation = work - (psi_deviatoric - psi_old);
-          h[dissipation_index] += dissipation;
-          if (batch.stored_energy != nullptr)
-            batch.stored_energy[c] = psi;
-          if (batch.dissipation != nullptr)
-            batch.dissipation[c] = dissipation;
+          m_old = h.get(long_term_index);
+          d_old = h.get(long_term_index + 1);
+          q_old = h.get(long_term_index + 2);
+          psi_old += norm_square(m_old, d_old, q_old) * inv_four_G_inf;
+          m = m_old + two_G_inf * em;
+          d = C * d_old + S * q_old + two_G_inf * ed;
+          q = C * q_old - S * d_old + two_G_inf * eq;
+          h.set(long_term_index, m);
+          h.set(long_term_index + 1, d);
+          h.set(long_term_index + 2, q);
+          psi += norm_square(m, d, q) * inv_four_G_inf;
         }
+
+      // Folded branches of the last step.
+      const V rm_old = h.get(rate_index), rd_old = h.get(rate_index + 1),
+              rq_old = h.get(rate_index + 2);
+      {
+        const double f = 2. * fold_viscosity[k_old];
+        m_old += f * rm_old;
+        d_old += f * rd_old;
+        q_old += f * rq_old;
+        psi_old += fold_energy[k_old] * norm_square(rm_old, rd_old, rq_old);
+      }
+
+      // Branches integrated one by one, the sums in branch order.
+      const unsigned int hm = branch_offset(0), hd = branch_offset(1),
+                         hq = branch_offset(2), hg = branch_offset(3),
+                         hb = branch_offset(4);
+      for (unsigned int i = 0; i < n_active; ++i)
+        {
+          V sm, sd, sq;
+          if (i < k_old)
+            {
+              sm = h.get(hm + i);
+              sd = h.get(hd + i);
+              sq = h.get(hq + i);
+              m_old += sm;
+              d_old += sd;
+              q_old += sq;
+              psi_old += norm_square(sm, sd, sq) * inverse_four_moduli[i];
+            }
+          else
+            {
+              // Folded in the last step: its exact stress.
+              const double f = two_moduli[i] * times[i];
+              sm             = f * rm_old;
+              sd             = f * rd_old;
+              sq             = f * rq_old;
+            }
+          const V g = h.get(hg + i), b = h.get(hb + i);
+          sm        = g * sm + b * em;
+          const V r = C * sd + S * sq;
+          sq        = g * (C * sq - S * sd) + b * eq;
+          sd        = g * r + b * ed;
+          h.set(hm + i, sm);
+          h.set(hd + i, sd);
+          h.set(hq + i, sq);
+          m += sm;
+          d += sd;
+          q += sq;
+          psi += norm_square(sm, sd, sq) * inverse_four_moduli[i];
+        }
+      // Branches stored one by one in the last step, folded now.
+      for (unsigned int i = n_active; i < k_old; ++i)
+        {
+          const V sm = h.get(hm + i), sd = h.get(hd + i), sq = h.get(hq + i);
+          m_old += sm;
+          d_old += sd;
+          q_old += sq;
+          psi_old += norm_square(sm, sd, sq) * inverse_four_moduli[i];
+        }
+
+      // Folded branches of this step: s_i = 2 G_i tau_i dev(D dt)/dxi.
+      {
+        const V rm = em * inverse_reduced_step, rd = ed * inverse_reduced_step,
+                rq     = eq * inverse_reduced_step;
+        const double f = 2. * fold_viscosity[n_active];
+        m += f * rm;
+        d += f * rd;
+        q += f * rq;
+        psi += fold_energy[n_active] * norm_square(rm, rd, rq);
+        h.set(rate_index, rm);
+        h.set(rate_index + 1, rd);
+        h.set(rate_index + 2, rq);
+        h.set(n_active_index, V{} + double(n_active));
+      }
+      h.set(hydrostatic_index, tau_H);
+
+      // Work of the step, tau_mid : D dt with tau_mid the mean of the
+      // rotated old and the new stress. Its hydrostatic part equals the
+      // change of (tau^H)^2/(2K) exactly and is left out of both.
+      const V m_rot = m_old;
+      const V d_rot = C * d_old + S * q_old;
+      const V q_rot = C * q_old - S * d_old;
+      const V work =
+        3. * (m_rot + m) * em + (d_rot + d) * ed + (q_rot + q) * eq;
+      const V psi_deviatoric = psi;
+      psi += tau_H * tau_H * inv_two_K;
+      first_piola(F, tau_H + m + d, tau_H + m - d, q, P);
+      dissipation = work - (psi_deviatoric - psi_old);
+      h.set(dissipation_index, h.get(dissipation_index) + dissipation);
+      stored_energy = psi;
     }
+
+
 
     PBX_REGISTER_BULK_LAW(
       Viscoelastic,

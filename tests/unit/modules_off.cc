@@ -40,7 +40,8 @@ main(int argc, char **argv)
 
       const auto        &mesh     = s->flat_mesh();
       const unsigned int n_binder = mesh.phase_begin[1] - mesh.phase_begin[0];
-      const double       history_per_binder_cell =
+      // values held, the cells that round a history block up included
+      const double history_per_binder_cell =
         double(s->get_bulk_forces().n_history_values()) / n_binder;
       const auto  &stats = s->get_time_stepping().statistics();
       const auto   e     = s->energies();
@@ -48,8 +49,8 @@ main(int argc, char **argv)
       std::cout << c.name << ": heat field "
                 << (s->get_heat() ? "allocated" : "none") << ", contact "
                 << (s->get_contact() ? "allocated" : "none")
-                << ", history values per binder cell "
-                << history_per_binder_cell << std::endl;
+                << ", binder history "
+                << (history_per_binder_cell > 0 ? "held" : "none") << std::endl;
 
       const bool heat = c.text != heat_off, contact = c.text != contact_off,
                  viscous = c.text != elastic_binder;

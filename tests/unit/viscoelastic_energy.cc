@@ -68,11 +68,13 @@ namespace
         point.step(dt, F);
         // End-point rate bookkeeping, branch stresses read from the history
         // (no folding in this run).
-        const double *h = point.history.data() + Viscoelastic::branch_index;
+        const double *h = point.history.data();
         for (unsigned int i = 0; i < p.moduli.size(); ++i)
           {
-            const double *s = h + Viscoelastic::branch_stride * i;
-            const double  m = s[0], d = s[1], q = s[2];
+            const auto branch = [&](const unsigned int k) {
+              return h[law.history_index(0, law.branch_offset(k) + i)];
+            };
+            const double m = branch(0), d = branch(1), q = branch(2);
             rate_booked += dt * (6 * m * m + 2 * d * d + 2 * q * q) /
                            (2 * p.moduli[i] * p.relaxation_times[i] * A);
           }
@@ -81,8 +83,8 @@ namespace
             point.work_trapezoid,
             point.stored,
             point.dissipated,
-            Viscoelastic::accumulated_dissipation(point.history.data()),
-            law.stored_energy(point.history.data()),
+            law.accumulated_dissipation(point.history.data(), 0),
+            law.stored_energy(point.history.data(), 0),
             rate_booked};
   }
 } // namespace

@@ -65,15 +65,12 @@ namespace
   Run
   run(const Viscoelastic &law, const double t_end)
   {
-    const unsigned int  n_values = law.n_history_values();
-    std::vector<double> history(n_cells * n_values), F(4 * n_cells),
+    std::vector<double> history(law.history_size(n_cells)), F(4 * n_cells),
       F_old(4 * n_cells), T(n_cells), P(4 * n_cells), psi(n_cells),
       d(n_cells, 0);
+    law.initialize_history(history.data(), n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        law.initialize_history(&history[c * n_values]);
-        deformation(c, 0, &F[4 * c]);
-      }
+      deformation(c, 0, &F[4 * c]);
     Run          result;
     double       t = 0;
     unsigned int n = 0;
@@ -88,7 +85,8 @@ namespace
           }
         std::vector<unsigned int> before(n_cells);
         for (unsigned int c = 0; c < n_cells; ++c)
-          before[c] = history[c * n_values + Viscoelastic::n_active_index];
+          before[c] =
+            history[law.history_index(c, Viscoelastic::n_active_index)];
         CellBatch batch;
         batch.n_cells       = n_cells;
         batch.F             = F.data();
@@ -105,13 +103,13 @@ namespace
         for (unsigned int c = 0; c < n_cells; ++c)
           {
             const unsigned int k =
-              history[c * n_values + Viscoelastic::n_active_index];
+              history[law.history_index(c, Viscoelastic::n_active_index)];
             result.n_active_min = std::min(result.n_active_min, k);
             result.n_active_max = std::max(result.n_active_max, k);
             result.n_unfolded += (k > before[c]);
             result.n_folded += (k < before[c]);
             result.dissipation.push_back(
-              Viscoelastic::accumulated_dissipation(&history[c * n_values]));
+              law.accumulated_dissipation(history.data(), c));
           }
       }
     return result;
@@ -160,10 +158,9 @@ main()
 
   // Restart: copy the history at the middle and continue from the copy.
   {
-    const Viscoelastic &law      = folded;
-    const unsigned int  n_values = law.n_history_values();
-    std::vector<double> h(n_values), h_copy;
-    law.initialize_history(h.data());
+    const Viscoelastic &law = folded;
+    std::vector<double> h(law.history_size(1)), h_copy;
+    law.initialize_history(h.data(), 1);
     double    F_old[4] = {1, 0, 0, 1}, F[4], P[4], P_copy[4], T = 300., psi, d;
     CellBatch batch;
     batch.n_cells       = 1;

@@ -58,8 +58,8 @@ namespace
         turned.step(dt, F);
 
         double a[4], b[4];
-        law.kirchhoff_stress(rest.history.data(), a);
-        law.kirchhoff_stress(turned.history.data(), b);
+        law.kirchhoff_stress(rest.history.data(), 0, a);
+        law.kirchhoff_stress(turned.history.data(), 0, b);
         const double scale =
           std::abs(a[0]) + std::abs(a[1]) + std::abs(a[2]) + std::abs(a[3]);
         // Invariants: trace, in-plane determinant, norm, tau_zz.
@@ -104,7 +104,7 @@ namespace
                      "  same stored energy and dissipation");
     // Relaxation went on meanwhile: the stress has changed.
     double a[4];
-    law.kirchhoff_stress(rest.history.data(), a);
+    law.kirchhoff_stress(rest.history.data(), 0, a);
     std::cout << "  deviatoric tau_xx at the end / at the start of the turn = "
               << pbx_tests::rounded((a[0] - (a[0] + a[1] + a[3]) / 3) /
                                       law.shear_modulus() * 10.,

@@ -63,7 +63,7 @@ namespace
                          "  stress relaxation to 1e-6",
                          "relative error " + std::to_string(error));
         double tau_full[4];
-        law.kirchhoff_stress(point.history.data(), tau_full);
+        law.kirchhoff_stress(point.history.data(), 0, tau_full);
         pbx_tests::check(std::abs(tau[1]) + std::abs(tau[2]) +
                              std::abs(tau[0] + tau[3]) + std::abs(tau_full[3]) <
                            1e-12 * 2 * e0 * law.shear_modulus(),

@@ -32,10 +32,10 @@ namespace viscoelastic_tests
   {
     MaterialPoint(const Viscoelastic &law, const double temperature)
       : law(law)
-      , history(law.n_history_values())
+      , history(law.history_size(1))
       , temperature(temperature)
     {
-      law.initialize_history(history.data());
+      law.initialize_history(history.data(), 1);
     }
 
     /**

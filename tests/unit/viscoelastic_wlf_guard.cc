@@ -25,10 +25,8 @@ namespace
   std::string
   try_update(const BulkLaw &law, const double T_second_cell)
   {
-    const unsigned int  n = law.n_history_values();
-    std::vector<double> history(2 * n);
-    law.initialize_history(history.data());
-    law.initialize_history(history.data() + n);
+    std::vector<double> history(law.history_size(2));
+    law.initialize_history(history.data(), 2);
     const double F_old[8] = {1, 0, 0, 1, 1, 0, 0, 1};
     const double F[8]     = {1.01, 0, 0, 1, 1.01, 0, 0, 1};
     const double T[2]     = {296., T_second_cell};

@@ -138,8 +138,9 @@ namespace pbx
                  (Pc[0] * Fc[2] + Pc[1] * Fc[3]) / J}};
       }
 
-      /** Number of history values held for this process's cells (0 with
-       * elastic laws only). */
+      /** Number of history values held for this process's cells, the
+       * cells that round a law's history blocks up included (0 with elastic
+       * laws only). */
       std::size_t
       n_history_values() const
       {

@@ -30,7 +30,8 @@ namespace pbx
       const double *F_old = nullptr;
       /** Cell temperature (K), 1 per cell. */
       const double *temperature = nullptr;
-      /** History, BulkLaw::n_history_values() per cell (may be null if 0). */
+      /** History, BulkLaw::history_size(n_cells) values in the layout of
+       * BulkLaw::history_index() (may be null if there is none). */
       double *history = nullptr;
       /** Output: first Piola-Kirchhoff stress (Pa), 4 per cell, row major. */
       double *P = nullptr;
@@ -87,11 +88,42 @@ namespace pbx
         return 0;
       }
 
-      /** Initialize the history of one cell at rest. */
+      /**
+       * Cells whose histories are stored interleaved, value by value, in
+       * blocks (1: each cell's history is contiguous). A law that updates
+       * the cells of a block side by side in SIMD lanes reads each history
+       * value of the block's cells as one contiguous vector.
+       */
+      virtual unsigned int
+      history_block() const
+      {
+        return 1;
+      }
+
+      /** Number of history values of a batch of @p n_cells cells: its cells
+       * rounded up to whole blocks of history_block(). */
+      std::size_t
+      history_size(const std::size_t n_cells) const
+      {
+        const std::size_t b = history_block();
+        return std::size_t(n_history_values()) * ((n_cells + b - 1) / b * b);
+      }
+
+      /** Index of value @p j of cell @p c in a batch's history. */
+      std::size_t
+      history_index(const std::size_t c, const unsigned int j) const
+      {
+        const std::size_t b = history_block();
+        return (c / b) * b * n_history_values() + j * b + c % b;
+      }
+
+      /** Initialize the history of @p n_cells cells at rest (history_size()
+       * values, the cells that round the last block up included). */
       virtual void
-      initialize_history(double *history) const
+      initialize_history(double *history, const std::size_t n_cells) const
       {
         (void)history;
+        (void)n_cells;
       }
 
       /** Throw, saying why, if the law cannot be used at @p temperature

@@ -86,7 +86,12 @@ namespace pbx
      *
      * <h3>History of a cell</h3>
      * n_history_values() = 13 + 5 N doubles (N Prony branches), no pointers,
-     * so the array can be written to and read from a checkpoint as is.
+     * so the array can be written to and read from a checkpoint as is. The
+     * cells are stored in blocks of @p lanes (history_block()), value by
+     * value: value j of the cells of a block is one contiguous vector
+     * (BulkLaw::history_index()), so that update() integrates the cells of a
+     * block side by side in SIMD lanes. The list below gives the index j of
+     * each value.
      * A deviatoric stress s (traceless, 3x3 plane strain) is stored as
      * (m, d, q) with s_xx = m + d, s_yy = m - d, s_zz = -2m, s_xy = q.
      * - [0] hydrostatic Kirchhoff stress tau^H (Pa);
@@ -99,15 +104,29 @@ namespace pbx
      * - [9] temperature (K) and [10] time step (s) the step coefficients
      *   belong to (NaN before the first step), [11] their inverse reduced
      *   step A_T/dt (1/s) and [12] their number of unfolded branches;
-     * - [13 + 5i .. 15 + 5i] s_i of branch i (Pa), [16 + 5i] gamma_i,
-     *   [17 + 5i] 2 G_i (1 - alpha_i) (Pa), branches in order of
-     *   decreasing relaxation time.
+     * - then five arrays of N values, one entry per branch, branches in
+     *   order of decreasing relaxation time (branch_offset()): the m, d and q
+     *   of s_i (Pa), gamma_i, and 2 G_i (1 - alpha_i) (Pa). Branch i's
+     *   value k is at branch_offset(k) + i.
+     *
+     * <h3>Cells side by side</h3>
+     * A block's cells are updated together, each in its lane, when all of
+     * them integrate the same branches one by one now and did in the last
+     * step (the common case: the branches folded change only with the
+     * temperature or the step); otherwise one after the other. Each lane
+     * does the operations of one cell in the same order, so the results are
+     * the same to the bit either way, and do not depend on the other cells
+     * of the block. A change of a block cell's temperature recomputes the
+     * step coefficients of the whole block (the others' come out the same).
      */
     class Viscoelastic : public BulkLaw
     {
     public:
       /** Largest number of Prony branches. */
       static constexpr unsigned int max_n_branches = 64;
+
+      /** Cells per block of the history, updated side by side. */
+      static constexpr unsigned int lanes = 8;
 
       /** Offsets into the history of a cell. */
       static constexpr unsigned int hydrostatic_index             = 0;
@@ -121,7 +140,7 @@ namespace pbx
       static constexpr unsigned int coefficient_n_active_index    = 12;
       static constexpr unsigned int branch_index                  = 13;
       /** History values per Prony branch: s_i (3), gamma_i, stiffness. */
-      static constexpr unsigned int branch_stride = 5;
+      static constexpr unsigned int values_per_branch = 5;
 
       /** A branch is folded when the reduced step exceeds this many tau_i. */
       static constexpr double fold_threshold = 40.;
@@ -177,8 +196,16 @@ namespace pbx
       unsigned int
       n_history_values() const override;
 
+      /** Blocks of @p lanes cells. */
+      unsigned int
+      history_block() const override
+      {
+        return lanes;
+      }
+
       void
-      initialize_history(double *history) const override;
+      initialize_history(double           *history,
+                         const std::size_t n_cells) const override;
 
       void
       update(const double time_step, const CellBatch &batch) const override;
@@ -213,30 +240,67 @@ namespace pbx
       relaxation_modulus(const double time, const double temperature) const;
 
       /**
-       * Kirchhoff stress of a cell from its history: tau_xx, tau_yy, tau_xy,
-       * tau_zz (Pa).
+       * Kirchhoff stress of cell @p c from the history of its batch:
+       * tau_xx, tau_yy, tau_xy, tau_zz (Pa).
        */
       void
-      kirchhoff_stress(const double *history, double *tau) const;
+      kirchhoff_stress(const double     *history,
+                       const std::size_t c,
+                       double           *tau) const;
 
-      /** Stored energy density of a cell from its history (J/m^3). */
+      /** Stored energy density of cell @p c from the history of its batch
+       * (J/m^3). */
       double
-      stored_energy(const double *history) const;
+      stored_energy(const double *history, const std::size_t c) const;
 
-      /** Dissipation accumulated in a cell's history (J/m^3). */
-      static double
-      accumulated_dissipation(const double *history);
+      /** Dissipation accumulated in the history of cell @p c of a batch
+       * (J/m^3). */
+      double
+      accumulated_dissipation(const double *history, const std::size_t c) const;
+
+      /**
+       * Offset in a cell's history of the array of value @p k of every
+       * branch: k = 0, 1, 2 the deviator (m, d, q) of s_i (Pa), 3 gamma_i,
+       * 4 the stiffness 2 G_i (1 - alpha_i) (Pa). Branch i's value is at
+       * branch_offset(k) + i.
+       */
+      unsigned int
+      branch_offset(const unsigned int k) const
+      {
+        return branch_index + k * n_branches;
+      }
 
     private:
       /**
-       * Step coefficients of one cell at @p temperature for @p time_step
-       * into its history @p h (slots 9-12 and gamma_i, stiffness of every
-       * unfolded branch).
+       * Step coefficients of the cells of a block at their temperatures
+       * @p temperature (one per lane) for @p time_step into the block's
+       * history @p h (values 9-12, and gamma_i and the stiffness of every
+       * branch integrated one by one).
        */
       void
-      compute_step_coefficients(const double time_step,
-                                const double temperature,
-                                double      *h) const;
+      compute_step_coefficients(const double  time_step,
+                                const double *temperature,
+                                double       *h) const;
+
+      /**
+       * Advance one cell (V = double) or all cells of a block side by side
+       * (V a vector of @p lanes doubles) over a step: deformation gradients
+       * @p F and @p F_old (4 values each), history @p h (values read and
+       * written by get() and set()), @p k_old branches integrated one by one
+       * in the last step and @p n_active now; the stress P (4 values), the
+       * stored energy and the dissipation of the step come out. Each lane does
+       * the same operations in the same order.
+       */
+      template <typename V, typename Values>
+      void
+      integrate(const V           *F,
+                const V           *F_old,
+                const Values      &h,
+                const unsigned int k_old,
+                const unsigned int n_active,
+                V                 *P,
+                V                 &stored_energy,
+                V                 &dissipation) const;
 
       Parameters   parameters;
       unsigned int n_branches;
