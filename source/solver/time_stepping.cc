@@ -264,24 +264,19 @@ namespace pbx
       const double t_new = current_time + dt;
 
       // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
-      // and the fastest component, which bounds how far a node moves (two
-      // independent maxima, not one chain of them)
-      const double half_dt    = 0.5 * dt;
-      double       fastest[2] = {0, 0};
-      const auto   predict    = [&](const std::size_t i, double &bound) {
-        v[i] += half_dt * f[i] * inverse_mass[i];
-        u[i] += dt * v[i];
-        bound = std::max(bound, std::abs(v[i]));
-      };
-      std::size_t i = 0;
-      for (; i + 1 < n_owned; i += 2)
+      // and the fastest component, which bounds how far a node moves (in
+      // SIMD lanes: each entry's operations are those of one dof, and the
+      // largest of the components does not depend on the order)
+      const double half_dt = 0.5 * dt;
+      double       fastest = 0;
+#pragma omp simd reduction(max : fastest)
+      for (std::size_t i = 0; i < n_owned; ++i)
         {
-          predict(i, fastest[0]);
-          predict(i + 1, fastest[1]);
+          v[i] += half_dt * f[i] * inverse_mass[i];
+          u[i] += dt * v[i];
+          fastest = std::max(fastest, std::abs(v[i]));
         }
-      if (i < n_owned)
-        predict(i, fastest[0]);
-      const double reach = dt * std::max(fastest[0], fastest[1]);
+      const double reach = dt * fastest;
       // Prescribed motion: bottom fixed, top at the exact ramp displacement.
       for (const unsigned int i : mesh.fixed_dofs)
         u[i] = v[i] = 0;
@@ -330,6 +325,7 @@ namespace pbx
         compute_forces<false>(dt);
 
       // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+#pragma omp simd
       for (std::size_t i = 0; i < n_owned; ++i)
         v[i] += half_dt * f[i] * inverse_mass[i];
       for (const unsigned int i : mesh.fixed_dofs)
