@@ -324,8 +324,8 @@ namespace pbx
       else
         compute_forces<false>(dt);
 
-      // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
 #pragma omp simd
+      // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
       for (std::size_t i = 0; i < n_owned; ++i)
         v[i] += half_dt * f[i] * inverse_mass[i];
       for (const unsigned int i : mesh.fixed_dofs)
