@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -54,6 +55,13 @@ namespace pbx_tests
   relative_error(const double a, const double b)
   {
     return std::abs(a - b) / std::max(std::abs(b), 1e-300);
+  }
+
+  /** Whether @p a and @p b are the same double to the bit. */
+  inline bool
+  same_bits(const double a, const double b)
+  {
+    return std::memcmp(&a, &b, sizeof(double)) == 0;
   }
 
   /** Round @p x to @p digits significant digits for printing. */

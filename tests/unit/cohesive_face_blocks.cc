@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <iostream>
 #include <vector>
 
@@ -46,12 +45,6 @@ namespace
       return (state >> 11) * 0x1.0p-53;
     }
   };
-
-  bool
-  same_bits(const double a, const double b)
-  {
-    return std::memcmp(&a, &b, sizeof(double)) == 0;
-  }
 } // namespace
 
 int
@@ -157,13 +150,14 @@ main()
         single.add_forces<true, true>(mesh, laws, u.data(), f_single.data());
 
       for (unsigned int i = 0; i < u.size(); ++i)
-        same = same && same_bits(f_blocks[i], f_single[i]);
+        same = same && pbx_tests::same_bits(f_blocks[i], f_single[i]);
       for (unsigned int i = 0; i < 2 * n_faces; ++i)
-        same = same && same_bits(blocks.states()[i], single.states()[i]);
+        same =
+          same && pbx_tests::same_bits(blocks.states()[i], single.states()[i]);
       same = same && blocks.new_failures() == single.new_failures() &&
-             same_bits(eb.recoverable, es.recoverable) &&
-             same_bits(eb.released, es.released) &&
-             same_bits(eb.crossing_loss, es.crossing_loss) &&
+             pbx_tests::same_bits(eb.recoverable, es.recoverable) &&
+             pbx_tests::same_bits(eb.released, es.released) &&
+             pbx_tests::same_bits(eb.crossing_loss, es.crossing_loss) &&
              blocks.stiffest_moment() == single.stiffest_moment() &&
              blocks.count_turned_over() == single.count_turned_over();
 

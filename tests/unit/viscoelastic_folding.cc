@@ -25,34 +25,12 @@ namespace
 {
   const unsigned int n_cells = 3;
 
-  void
-  deformation(const unsigned int cell, const double t, double *F)
-  {
-    const double u     = t / 4e-6;
-    const double a     = std::sin(3.14159265358979 * u) * (1 + 0.3 * cell);
-    const double U[4]  = {1 - 0.1 * a, 0.04 * a, 0.04 * a, 1 + 0.02 * a};
-    const double theta = 0.5 * u * (1 + cell);
-    const double c = std::cos(theta), s = std::sin(theta);
-    F[0] = c * U[0] - s * U[2];
-    F[1] = c * U[1] - s * U[3];
-    F[2] = s * U[0] + c * U[2];
-    F[3] = s * U[1] + c * U[3];
-  }
-
   double
   temperature(const unsigned int cell, const double t)
   {
     const double u = t / 4e-6;
     return 296. + (60. - 5. * cell) * std::sin(6.2831853 * u) -
            30. * u * u * (1 + 0.1 * cell);
-  }
-
-  double
-  time_step(const unsigned int n)
-  {
-    // Blocks of 50 steps of 0.1, 2, 30 and 0.5 ns.
-    const double steps[] = {0.1e-9, 2e-9, 30e-9, 0.5e-9};
-    return steps[(n / 50) % 4];
   }
 
   struct Run
@@ -70,17 +48,17 @@ namespace
       d(n_cells, 0);
     law.initialize_history(history.data(), n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      deformation(c, 0, &F[4 * c]);
+      cell_deformation(c, 0, &F[4 * c]);
     Run          result;
     double       t = 0;
     unsigned int n = 0;
     while (t < t_end)
       {
-        const double dt = time_step(n++);
+        const double dt = switching_time_step(n++);
         F_old           = F;
         for (unsigned int c = 0; c < n_cells; ++c)
           {
-            deformation(c, t + dt, &F[4 * c]);
+            cell_deformation(c, t + dt, &F[4 * c]);
             T[c] = temperature(c, t);
           }
         std::vector<unsigned int> before(n_cells);
@@ -173,18 +151,18 @@ main()
     bool same           = true;
     for (unsigned int n = 0; n < 400; ++n)
       {
-        deformation(0, (n + 1) * 1e-8, F);
+        cell_deformation(0, (n + 1) * 1e-8, F);
         if (n == 200)
           h_copy = h;
         if (n >= 200)
           {
             batch.history = h_copy.data();
             batch.P       = P_copy;
-            law.update(time_step(n), batch);
+            law.update(switching_time_step(n), batch);
             batch.P = P;
           }
         batch.history = h.data();
-        law.update(time_step(n), batch);
+        law.update(switching_time_step(n), batch);
         if (n >= 200)
           same = same && std::equal(P, P + 4, P_copy);
         std::copy(F, F + 4, F_old);

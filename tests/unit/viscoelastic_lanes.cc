@@ -3,17 +3,16 @@
 // Both must give, for every cell, the same numbers to the bit as that cell
 // alone in a batch of its own. 19 cells (two full blocks and one of three),
 // each with its own temperature and load history (stretch, shear, volume
-// change, rotation) and time steps switching between 0.1 and 30 ns, so that
-// the cells of a block fold different numbers of branches at some steps and
-// the same at others (the second block's cells share one temperature
-// history); the stresses, stored energies, dissipations and
-// accumulated dissipations of the batch are compared with those of the lone
-// cells, exactly.
+// change, rotation; viscoelastic_tools.h) and time steps switching between
+// 0.1 and 30 ns, so that the cells of a block fold different numbers of
+// branches at some steps and the same at others (the second block's cells
+// share one temperature history); the stresses, stored energies,
+// dissipations and accumulated dissipations of the batch are compared with
+// those of the lone cells, exactly.
 
 #include <pbx/material/viscoelastic.h>
 
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <tests.h>
 #include <vector>
@@ -27,23 +26,6 @@ namespace
 {
   const unsigned int n_cells = 19;
 
-  void
-  deformation(const unsigned int cell, const double t, double *F)
-  {
-    const double u     = t / 4e-6;
-    const double a     = std::sin(3.14159265358979 * u) * (1 + 0.07 * cell);
-    const double U[4]  = {1 - 0.1 * a,
-                          (0.04 - 0.003 * cell) * a,
-                          0.04 * a,
-                          1 + (0.02 + 0.001 * cell) * a};
-    const double theta = 0.3 * u * (1 + 0.2 * cell);
-    const double c = std::cos(theta), s = std::sin(theta);
-    F[0] = c * U[0] - s * U[2];
-    F[1] = c * U[1] - s * U[3];
-    F[2] = s * U[0] + c * U[2];
-    F[3] = s * U[1] + c * U[3];
-  }
-
   double
   temperature(const unsigned int cell, const double t)
   {
@@ -56,13 +38,6 @@ namespace
       return 300.;
     return 296. + (20. + 4. * cell) * std::sin(6.2831853 * u + 0.3 * cell) -
            20. * u * u;
-  }
-
-  double
-  time_step(const unsigned int n)
-  {
-    const double steps[] = {0.1e-9, 2e-9, 30e-9, 0.5e-9};
-    return steps[(n / 40) % 4];
   }
 
   /** One batch of cells and its history. */
@@ -81,7 +56,7 @@ namespace
     {
       law.initialize_history(history.data(), cells.size());
       for (unsigned int k = 0; k < cells.size(); ++k)
-        deformation(cells[k], 0, &F[4 * k]);
+        cell_deformation(cells[k], 0, &F[4 * k]);
     }
 
     void
@@ -90,7 +65,7 @@ namespace
       F_old = F;
       for (unsigned int k = 0; k < cells.size(); ++k)
         {
-          deformation(cells[k], t + dt, &F[4 * k]);
+          cell_deformation(cells[k], t + dt, &F[4 * k]);
           T[k] = temperature(cells[k], t);
         }
       CellBatch batch;
@@ -115,12 +90,6 @@ namespace
     const std::vector<unsigned int> cells;
     std::vector<double>             history, F, F_old, T, P, psi, d;
   };
-
-  bool
-  same_bits(const double a, const double b)
-  {
-    return std::memcmp(&a, &b, sizeof(double)) == 0;
-  }
 } // namespace
 
 int
@@ -146,7 +115,7 @@ main()
   unsigned int n = 0;
   while (t < 4e-6)
     {
-      const double              dt = time_step(n++);
+      const double              dt = switching_time_step(n++);
       std::vector<unsigned int> before(n_cells);
       for (unsigned int c = 0; c < n_cells; ++c)
         before[c] = batch.n_active(c);
@@ -174,14 +143,14 @@ main()
         }
       for (unsigned int c = 0; c < n_cells; ++c)
         {
-          const Batch &b = alone[c];
-          bool         ok =
-            same_bits(batch.psi[c], b.psi[0]) &&
-            same_bits(batch.d[c], b.d[0]) &&
-            same_bits(law.accumulated_dissipation(batch.history.data(), c),
+          const Batch &b  = alone[c];
+          bool         ok = pbx_tests::same_bits(batch.psi[c], b.psi[0]) &&
+                    pbx_tests::same_bits(batch.d[c], b.d[0]) &&
+                    pbx_tests::same_bits(
+                      law.accumulated_dissipation(batch.history.data(), c),
                       law.accumulated_dissipation(b.history.data(), 0));
           for (unsigned int k = 0; k < 4; ++k)
-            ok = ok && same_bits(batch.P[4 * c + k], b.P[k]);
+            ok = ok && pbx_tests::same_bits(batch.P[4 * c + k], b.P[k]);
           differences += !ok;
         }
     }

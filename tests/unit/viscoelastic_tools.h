@@ -9,6 +9,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,34 @@ namespace viscoelastic_tests
     BulkLawFactory::declare_parameters(prm, "Binder");
     prm.parse_input_from_string("subsection viscoelastic\n" + lines + "end\n");
     return BulkLawFactory::create("viscoelastic", prm);
+  }
+
+  /**
+   * A load history of cell @p cell of a batch at time @p t (s) over 4 us:
+   * stretch, shear, volume change and rotation, each cell with its own
+   * amplitude and rate of rotation; F into @p F (4 values).
+   */
+  inline void
+  cell_deformation(const unsigned int cell, const double t, double *F)
+  {
+    const double u     = t / 4e-6;
+    const double a     = std::sin(3.14159265358979 * u) * (1 + 0.3 * cell);
+    const double U[4]  = {1 - 0.1 * a, 0.04 * a, 0.04 * a, 1 + 0.02 * a};
+    const double theta = 0.5 * u * (1 + cell);
+    const double c = std::cos(theta), s = std::sin(theta);
+    F[0] = c * U[0] - s * U[2];
+    F[1] = c * U[1] - s * U[3];
+    F[2] = s * U[0] + c * U[2];
+    F[3] = s * U[1] + c * U[3];
+  }
+
+  /** Step @p n of a run: blocks of 50 steps of 0.1, 2, 30 and 0.5 ns, so
+   * that branches move in and out of the folded set. */
+  inline double
+  switching_time_step(const unsigned int n)
+  {
+    const double steps[] = {0.1e-9, 2e-9, 30e-9, 0.5e-9};
+    return steps[(n / 50) % 4];
   }
 
   /** One binder cell driven through CellBatch by a given F(t). */
