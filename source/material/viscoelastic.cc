@@ -120,6 +120,10 @@ namespace pbx
         {
           h[j * Viscoelastic::lanes] = v;
         }
+
+        void
+        prefetch(const unsigned int) const
+        {}
       };
 
       /** The history of all cells of a block, each value one vector. */
@@ -137,6 +141,17 @@ namespace pbx
         set(const unsigned int j, const Lanes &v) const
         {
           store(h + j * Viscoelastic::lanes, v);
+        }
+
+        /** The next block's history (null for the last), whose value j
+         * prefetch() asks the caches for while this block is integrated. */
+        const double *next;
+
+        void
+        prefetch(const unsigned int j) const
+        {
+          if (next != nullptr)
+            __builtin_prefetch(next + j * Viscoelastic::lanes, 1);
         }
       };
 
@@ -660,7 +675,10 @@ namespace pbx
               const unsigned int n = static_cast<unsigned int>(n_active);
               integrate(F_lanes,
                         F_old_lanes,
-                        BlockValues{h},
+                        BlockValues{h,
+                                    c0 + lanes < batch.n_cells ?
+                                      h + lanes * n_values :
+                                      nullptr},
                         n,
                         n,
                         P_lanes,
@@ -722,6 +740,8 @@ namespace pbx
       const double        inv_two_K      = 0.5 / K;
       const double *const times          = parameters.relaxation_times.data();
       const V inverse_reduced_step       = h.get(inverse_reduced_step_index);
+      for (unsigned int j = 0; j < branch_index; ++j)
+        h.prefetch(j);
 
       // Kinematics: L dt = (F - F0) Fm^{-1}, Fm = (F + F0)/2.
       const V Fm0 = 0.5 * (F[0] + F0[0]), Fm1 = 0.5 * (F[1] + F0[1]),
@@ -821,6 +841,11 @@ namespace pbx
               sd             = f * rd_old;
               sq             = f * rq_old;
             }
+          h.prefetch(hm + i);
+          h.prefetch(hd + i);
+          h.prefetch(hq + i);
+          h.prefetch(hg + i);
+          h.prefetch(hb + i);
           const V g = h.get(hg + i), b = h.get(hb + i);
           sm        = g * sm + b * em;
           const V r = C * sd + S * sq;
