@@ -1,3 +1,4 @@
+#include <pbx/base/lanes.h>
 #include <pbx/material/viscoelastic.h>
 
 #include <deal.II/base/exceptions.h>
@@ -6,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -67,30 +67,6 @@ namespace pbx
         return result;
       }
 
-      /**
-       * The values of the cells of a block of the history, one per lane, as
-       * one vector (GCC's vector extensions: the processor's SIMD
-       * instructions where it has them, pairs or quadruples of narrower ones
-       * otherwise). Each lane's arithmetic is IEEE double precision, the same
-       * operations in the same order as for one cell.
-       */
-      using Lanes = double
-        __attribute__((vector_size(Viscoelastic::lanes * sizeof(double))));
-
-      inline Lanes
-      load(const double *p)
-      {
-        Lanes v;
-        std::memcpy(&v, p, sizeof(v));
-        return v;
-      }
-
-      inline void
-      store(double *p, const Lanes &v)
-      {
-        std::memcpy(p, &v, sizeof(v));
-      }
-
       /** Lane @p l of a value: the value itself for one cell. */
       inline double
       lane(const double v, const unsigned int)
@@ -134,13 +110,13 @@ namespace pbx
         Lanes
         get(const unsigned int j) const
         {
-          return load(h + j * Viscoelastic::lanes);
+          return load_lanes(h + j * Viscoelastic::lanes);
         }
 
         void
         set(const unsigned int j, const Lanes &v) const
         {
-          store(h + j * Viscoelastic::lanes, v);
+          store_lanes(h + j * Viscoelastic::lanes, v);
         }
 
         /** The next block's history (null for the last), whose value j
@@ -577,15 +553,17 @@ namespace pbx
       double *const       gamma     = h + branch_offset(3) * lanes;
       double *const       stiffness = h + branch_offset(4) * lanes;
       const double *const two_G     = two_moduli.data();
-      const Lanes         reduced   = load(reduced_step);
+      const Lanes         reduced   = load_lanes(reduced_step);
       const Lanes         one       = Lanes{} + 1.;
       for (unsigned int i = 0; i < most_active; ++i)
         {
           const Lanes exact = reduced * inv_times[i];
           const Lanes x     = exact < one ? exact : one;
-          store(gamma + i * lanes, 1. - x * (1. - x * (0.5 - x * (1. / 6.))));
-          store(stiffness + i * lanes,
-                two_G[i] * (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.)))));
+          store_lanes(gamma + i * lanes,
+                      1. - x * (1. - x * (0.5 - x * (1. / 6.))));
+          store_lanes(stiffness + i * lanes,
+                      two_G[i] *
+                        (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.)))));
         }
       for (unsigned int l = 0; l < lanes; ++l)
         {

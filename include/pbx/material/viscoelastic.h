@@ -1,6 +1,7 @@
 #ifndef pbx_material_viscoelastic_h
 #define pbx_material_viscoelastic_h
 
+#include <pbx/base/lanes.h>
 #include <pbx/material/bulk_law.h>
 
 #include <string>
@@ -126,7 +127,7 @@ namespace pbx
       static constexpr unsigned int max_n_branches = 64;
 
       /** Cells per block of the history, updated side by side. */
-      static constexpr unsigned int lanes = 8;
+      static constexpr unsigned int lanes = n_lanes;
 
       /** Offsets into the history of a cell. */
       static constexpr unsigned int hydrostatic_index             = 0;
