@@ -80,7 +80,8 @@ namespace pbx
         return v[l];
       }
 
-      /** The history of one cell of a block: its values, @p lanes apart. */
+      /** The history of one cell of a block: its values, @p lanes apart
+       * (the layout of BulkLaw::history_index() within a block). */
       struct LaneValues
       {
         double *h;
@@ -393,7 +394,9 @@ namespace pbx
     {
       std::fill(history, history + history_size(n_cells), 0.);
       const double nan = std::numeric_limits<double>::quiet_NaN();
-      for (std::size_t c = 0; c < (n_cells + lanes - 1) / lanes * lanes; ++c)
+      // every cell of the whole blocks, the ones that round the last up too
+      for (std::size_t c = 0; c < history_size(n_cells) / n_history_values();
+           ++c)
         {
           history[history_index(c, n_active_index)]                = n_branches;
           history[history_index(c, coefficient_temperature_index)] = nan;
@@ -459,8 +462,9 @@ namespace pbx
                                    const std::size_t c,
                                    double           *tau) const
     {
-      const double      *h = history + history_index(c, 0);
-      const auto         H = [h](const unsigned int j) { return h[j * lanes]; };
+      const auto H = [&](const unsigned int j) {
+        return history[history_index(c, j)];
+      };
       const unsigned int k =
         std::min(n_branches, static_cast<unsigned int>(H(n_active_index)));
       double m = H(long_term_index), d = H(long_term_index + 1),
@@ -487,9 +491,10 @@ namespace pbx
     Viscoelastic::stored_energy(const double     *history,
                                 const std::size_t c) const
     {
-      const double      *h = history + history_index(c, 0);
-      const auto         H = [h](const unsigned int j) { return h[j * lanes]; };
-      const unsigned int k = static_cast<unsigned int>(H(n_active_index));
+      const auto H = [&](const unsigned int j) {
+        return history[history_index(c, j)];
+      };
+      const unsigned int k   = static_cast<unsigned int>(H(n_active_index));
       double             psi = H(hydrostatic_index) * H(hydrostatic_index) /
                    (2. * parameters.bulk_modulus);
       if (parameters.long_term_modulus > 0)

@@ -43,51 +43,31 @@ namespace
   Run
   run(const Viscoelastic &law, const double t_end)
   {
-    std::vector<double> history(law.history_size(n_cells)), F(4 * n_cells),
-      F_old(4 * n_cells), T(n_cells), P(4 * n_cells), psi(n_cells),
-      d(n_cells, 0);
-    law.initialize_history(history.data(), n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      cell_deformation(c, 0, &F[4 * c]);
+    Cells        cells(law, {0, 1, 2});
     Run          result;
     double       t = 0;
     unsigned int n = 0;
     while (t < t_end)
       {
-        const double dt = switching_time_step(n++);
-        F_old           = F;
-        for (unsigned int c = 0; c < n_cells; ++c)
-          {
-            cell_deformation(c, t + dt, &F[4 * c]);
-            T[c] = temperature(c, t);
-          }
+        const double              dt = switching_time_step(n++);
         std::vector<unsigned int> before(n_cells);
         for (unsigned int c = 0; c < n_cells; ++c)
-          before[c] =
-            history[law.history_index(c, Viscoelastic::n_active_index)];
-        CellBatch batch;
-        batch.n_cells       = n_cells;
-        batch.F             = F.data();
-        batch.F_old         = F_old.data();
-        batch.temperature   = T.data();
-        batch.history       = history.data();
-        batch.P             = P.data();
-        batch.stored_energy = psi.data();
-        batch.dissipation   = d.data();
-        law.update(dt, batch);
+          before[c] = cells.n_active(c);
+        cells.step(t, dt, temperature);
         t += dt;
-        result.P.insert(result.P.end(), P.begin(), P.end());
-        result.stored.insert(result.stored.end(), psi.begin(), psi.end());
+        result.P.insert(result.P.end(), cells.P.begin(), cells.P.end());
+        result.stored.insert(result.stored.end(),
+                             cells.psi.begin(),
+                             cells.psi.end());
         for (unsigned int c = 0; c < n_cells; ++c)
           {
-            const unsigned int k =
-              history[law.history_index(c, Viscoelastic::n_active_index)];
-            result.n_active_min = std::min(result.n_active_min, k);
-            result.n_active_max = std::max(result.n_active_max, k);
+            const unsigned int k = cells.n_active(c);
+            result.n_active_min  = std::min(result.n_active_min, k);
+            result.n_active_max  = std::max(result.n_active_max, k);
             result.n_unfolded += (k > before[c]);
             result.n_folded += (k < before[c]);
             result.dissipation.push_back(
-              law.accumulated_dissipation(history.data(), c));
+              law.accumulated_dissipation(cells.history.data(), c));
           }
       }
     return result;

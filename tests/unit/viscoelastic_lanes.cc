@@ -39,57 +39,6 @@ namespace
     return 296. + (20. + 4. * cell) * std::sin(6.2831853 * u + 0.3 * cell) -
            20. * u * u;
   }
-
-  /** One batch of cells and its history. */
-  struct Batch
-  {
-    Batch(const Viscoelastic &law, const std::vector<unsigned int> &cells)
-      : law(law)
-      , cells(cells)
-      , history(law.history_size(cells.size()))
-      , F(4 * cells.size())
-      , F_old(4 * cells.size())
-      , T(cells.size())
-      , P(4 * cells.size())
-      , psi(cells.size())
-      , d(cells.size())
-    {
-      law.initialize_history(history.data(), cells.size());
-      for (unsigned int k = 0; k < cells.size(); ++k)
-        cell_deformation(cells[k], 0, &F[4 * k]);
-    }
-
-    void
-    step(const double t, const double dt)
-    {
-      F_old = F;
-      for (unsigned int k = 0; k < cells.size(); ++k)
-        {
-          cell_deformation(cells[k], t + dt, &F[4 * k]);
-          T[k] = temperature(cells[k], t);
-        }
-      CellBatch batch;
-      batch.n_cells       = cells.size();
-      batch.F             = F.data();
-      batch.F_old         = F_old.data();
-      batch.temperature   = T.data();
-      batch.history       = history.data();
-      batch.P             = P.data();
-      batch.stored_energy = psi.data();
-      batch.dissipation   = d.data();
-      law.update(dt, batch);
-    }
-
-    unsigned int
-    n_active(const unsigned int k) const
-    {
-      return history[law.history_index(k, Viscoelastic::n_active_index)];
-    }
-
-    const Viscoelastic             &law;
-    const std::vector<unsigned int> cells;
-    std::vector<double>             history, F, F_old, T, P, psi, d;
-  };
 } // namespace
 
 int
@@ -101,8 +50,8 @@ main()
   std::vector<unsigned int> all(n_cells);
   for (unsigned int c = 0; c < n_cells; ++c)
     all[c] = c;
-  Batch              batch(law, all);
-  std::vector<Batch> alone;
+  Cells              batch(law, all);
+  std::vector<Cells> alone;
   for (unsigned int c = 0; c < n_cells; ++c)
     alone.emplace_back(law, std::vector<unsigned int>{c});
 
@@ -119,9 +68,9 @@ main()
       std::vector<unsigned int> before(n_cells);
       for (unsigned int c = 0; c < n_cells; ++c)
         before[c] = batch.n_active(c);
-      batch.step(t, dt);
-      for (Batch &b : alone)
-        b.step(t, dt);
+      batch.step(t, dt, temperature);
+      for (Cells &b : alone)
+        b.step(t, dt, temperature);
       t += dt;
 
       for (unsigned int block = 0; block < n_blocks; ++block)
@@ -143,7 +92,7 @@ main()
         }
       for (unsigned int c = 0; c < n_cells; ++c)
         {
-          const Batch &b  = alone[c];
+          const Cells &b  = alone[c];
           bool         ok = pbx_tests::same_bits(batch.psi[c], b.psi[0]) &&
                     pbx_tests::same_bits(batch.d[c], b.d[0]) &&
                     pbx_tests::same_bits(

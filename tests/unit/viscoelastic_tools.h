@@ -56,6 +56,66 @@ namespace viscoelastic_tests
     return steps[(n / 50) % 4];
   }
 
+  /**
+   * A batch of binder cells, cell k of it taking the load history
+   * cell_deformation(cells[k], t) and the temperature temperature(cells[k],
+   * t) at the start of each step, driven through one CellBatch.
+   */
+  struct Cells
+  {
+    Cells(const Viscoelastic &law, const std::vector<unsigned int> &cells)
+      : law(law)
+      , cells(cells)
+      , history(law.history_size(cells.size()))
+      , F(4 * cells.size())
+      , F_old(4 * cells.size())
+      , T(cells.size())
+      , P(4 * cells.size())
+      , psi(cells.size())
+      , d(cells.size())
+    {
+      law.initialize_history(history.data(), cells.size());
+      for (unsigned int k = 0; k < cells.size(); ++k)
+        cell_deformation(cells[k], 0, &F[4 * k]);
+    }
+
+    /** The step from @p t (s) over @p dt (s). */
+    template <typename Temperature>
+    void
+    step(const double t, const double dt, const Temperature &temperature)
+    {
+      F_old = F;
+      for (unsigned int k = 0; k < cells.size(); ++k)
+        {
+          cell_deformation(cells[k], t + dt, &F[4 * k]);
+          T[k] = temperature(cells[k], t);
+        }
+      CellBatch batch;
+      batch.n_cells       = cells.size();
+      batch.F             = F.data();
+      batch.F_old         = F_old.data();
+      batch.temperature   = T.data();
+      batch.history       = history.data();
+      batch.P             = P.data();
+      batch.stored_energy = psi.data();
+      batch.dissipation   = d.data();
+      law.update(dt, batch);
+    }
+
+    /** Branches cell k integrated one by one in its last step. */
+    unsigned int
+    n_active(const unsigned int k) const
+    {
+      return history[law.history_index(k, Viscoelastic::n_active_index)];
+    }
+
+    const Viscoelastic             &law;
+    const std::vector<unsigned int> cells;
+    /** History, and per cell F, F of the last step, T, P, the stored
+     * energy and the dissipation of the last step. */
+    std::vector<double> history, F, F_old, T, P, psi, d;
+  };
+
   /** One binder cell driven through CellBatch by a given F(t). */
   struct MaterialPoint
   {

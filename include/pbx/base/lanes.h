@@ -15,7 +15,8 @@ namespace pbx
    * precision, the operations written in the order written, so a loop
    * over cells in lanes gives every cell the numbers of the same loop one
    * cell at a time, to the bit (no fused multiply-adds: the build turns
-   * contraction off).
+   * contraction off where it compiles for the machine, and the x86-64
+   * baseline has none).
    */
   using Lanes = double __attribute__((vector_size(n_lanes * sizeof(double))));
 
