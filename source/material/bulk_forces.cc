@@ -88,14 +88,19 @@ namespace pbx
         }
     }
 
-    std::array<double, 2>
+    std::array<double, 3>
     BulkForces::integrated_nominal_stress(const Mesh::FlatMesh &mesh) const
     {
-      std::array<double, 2> integral = {{0, 0}};
+      std::array<double, 3> integral = {{0, 0, 0}};
       for (unsigned int c = 0; c < mesh.n_cells; ++c)
         {
+          const double *Fc = &F[4 * c];
           integral[0] += mesh.cell_area[c] * P[4 * c];
           integral[1] += mesh.cell_area[c] * P[4 * c + 3];
+          // det F - 1 without the cancellation of det F near 1
+          integral[2] +=
+            mesh.cell_area[c] * ((Fc[0] - 1) + (Fc[3] - 1) +
+                                 (Fc[0] - 1) * (Fc[3] - 1) - Fc[1] * Fc[2]);
         }
       return integral;
     }

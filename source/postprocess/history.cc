@@ -46,7 +46,7 @@ namespace pbx
             return;
           stress_strain << std::setprecision(10)
                         << "time,strain,stress,top_reaction,bottom_reaction,"
-                           "lateral_stress\n";
+                           "lateral_stress,cell_area_change\n";
           energy << std::setprecision(10)
                  << "time,external_work,kinetic,strain_energy,"
                     "cohesive_recoverable,fracture_grain,fracture_matrix,"
@@ -66,7 +66,7 @@ namespace pbx
           stress_strain << point.time << ',' << point.strain << ','
                         << point.stress << ',' << point.top_reaction << ','
                         << point.bottom_reaction << ',' << point.lateral_stress
-                        << '\n';
+                        << ',' << point.area_change << '\n';
           energy << simulation.time() << ',' << e.external_work << ','
                  << e.kinetic << ',' << e.strain_energy << ','
                  << e.cohesive_recoverable << ',' << e.fracture[0] << ','
@@ -153,7 +153,8 @@ namespace pbx
       History,
       "history",
       "stress_strain.csv (time, nominal strain, the specimen's stress, top and "
-      "bottom reactions, lateral stress) and energy.csv "
+      "bottom reactions, lateral stress, the change of the cells' summed area "
+      "over L^2) and energy.csv "
       "(every term of the energy ledger and its residual), a row every "
       "Output/History interval")
   } // namespace Postprocess

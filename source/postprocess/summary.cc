@@ -21,6 +21,24 @@ namespace pbx
   {
     namespace
     {
+      /** The area the cells share over L^2 at the peak and its largest value
+       * over the run: confined specimens only (the free sides of an
+       * unconfined one bound no area). */
+      std::string
+      overlap_lines(const Solver::Simulation &simulation,
+                    const CurveFigures       &curve)
+      {
+        if (!simulation.get_loading().confined)
+          return "overlap_at_peak: n/a\nlargest_overlap: n/a\n";
+        double largest = 0;
+        for (const auto &p : simulation.get_history())
+          largest = std::max(largest, p.overlap());
+        std::ostringstream s;
+        s << "overlap_at_peak: " << curve.peak.overlap() << "\n"
+          << "largest_overlap: " << largest << "\n";
+        return s.str();
+      }
+
       class Summary : public Postprocessor
       {
       public:
@@ -100,7 +118,7 @@ namespace pbx
             << "contact_closed_pairs: " << contact_counts[1] << "\n"
             << "contact_closed_nodes: " << contact_counts[2] << "\n"
             << "contact_max_penetration: " << max_penetration << "\n"
-            << "contact_sweeps_per_step: "
+            << overlap_lines(simulation, curve) << "contact_sweeps_per_step: "
             << static_cast<double>(stats.contact_sweeps) / n_steps << "\n"
             << "energy_residual_relative: " << residual_relative << "\n"
             << "steps: " << simulation.step_number() << "\n"

@@ -63,10 +63,11 @@ namespace pbx
     HistoryPoint
     Simulation::nominal_state() const
     {
-      // One reduction: the two reactions and the integrals of P_xx, P_yy.
+      // One reduction: the two reactions, the integrals of P_xx, P_yy and
+      // the cells' area change.
       const auto            P    = bulk_forces.integrated_nominal_stress(mesh);
-      std::array<double, 4> sums = {
-        {stepping.top_force(), stepping.bottom_force(), P[0], P[1]}};
+      std::array<double, 5> sums = {
+        {stepping.top_force(), stepping.bottom_force(), P[0], P[1], P[2]}};
       dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums),
                                   comm,
                                   dealii::ArrayView<double>(sums));
@@ -82,6 +83,7 @@ namespace pbx
       point.top_reaction    = -sums[0] / L + 0.;
       point.bottom_reaction = sums[1] / L + 0.;
       point.lateral_stress  = -sums[2] / (L * L) + 0.;
+      point.area_change     = sums[4] / (L * L) + 0.;
       return point;
     }
 

@@ -13,7 +13,11 @@
 // diagonal rows per element), so the block is softer than M by that share,
 // and the top reaction is the impedance of that softer block,
 // sqrt(rho M_eff) V0. Loaded slowly, the top and bottom reactions and the
-// average agree.
+// average agree. The cells' area change of the history rows,
+// sum_c A_c (det F - 1) / L^2, is the summed area of the deformed triangles
+// (from the node positions) less L^2; in the intact confined block the
+// area the cells share, cell_area_change + strain, is the faces'
+// compression: positive, and below the bound of their share of the strain.
 
 #include <pbx/material/bulk_law.h>
 
@@ -130,6 +134,37 @@ main(int argc, char **argv)
           "top reaction = average stress, to 2 %");
     check(pbx_tests::relative_error(p.bottom_reaction, p.stress) < 0.02,
           "bottom reaction = average stress, to 2 %");
+
+    // the deformed triangles' areas from the node positions X + u
+    const auto   &mesh        = s->flat_mesh();
+    const double *u           = s->get_displacement().begin();
+    double        area_change = 0;
+    for (unsigned int c = 0; c < mesh.n_cells; ++c)
+      {
+        const double       *X = &mesh.cell_vertices[6 * c];
+        const unsigned int *d = &mesh.cell_dofs[6 * c];
+        double              x[6];
+        for (unsigned int i = 0; i < 6; ++i)
+          x[i] = X[i] + u[d[i]];
+        const double current =
+          0.5 * ((x[2] - x[0]) * (x[5] - x[1]) - (x[4] - x[0]) * (x[3] - x[1]));
+        area_change += current - mesh.cell_area[c];
+      }
+    area_change = dealii::Utilities::MPI::sum(area_change, MPI_COMM_WORLD) /
+                  (0.6e-3 * 0.6e-3);
+    const double K0 = s->cohesive_laws()
+                        .law(pbx::Cohesive::grain)
+                        .parameters()
+                        .initial_stiffness();
+    std::cout << "cells' area change " << rounded(p.area_change * 1e3, 5)
+              << "e-3 of L^2, from the node positions "
+              << rounded(area_change * 1e3, 5) << "e-3; shared "
+              << rounded(p.overlap() / p.strain, 3) << " of the strain"
+              << std::endl;
+    check(std::abs(p.area_change - area_change) < 1e-9 * std::abs(area_change),
+          "cell_area_change = the deformed triangles' area less L^2, to 1e-9");
+    check(p.overlap() > 0 && p.overlap() < 3 * M / (K0 * 30e-6) * p.strain,
+          "the intact cells share area below 3 M/(K0 h) of the strain");
   }
   return pbx_tests::exit_code();
 }

@@ -45,8 +45,9 @@ namespace pbx
      * cohesive faces keep each pair's last Delta_n and traction excess; 3:
      * and which faces failed as a whole when their sides turned over; 4:
      * the support planes keep how far the nodes they do not check are; 5:
-     * the binder history in blocks of cells, value by value. */
-    constexpr unsigned int format_version = 5;
+     * the binder history in blocks of cells, value by value; 6: the history
+     * rows keep the cells' area change. */
+    constexpr unsigned int format_version = 6;
 
     /** One process's state, in named parts, as bytes. */
     class Writer

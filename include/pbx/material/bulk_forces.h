@@ -104,8 +104,9 @@ namespace pbx
 
       /** The integrals of the nominal stress components P_xx and P_yy over
        * this process's cells, sum_c A_c P (N): divided by the area, the
-       * area averages. */
-      std::array<double, 2>
+       * area averages; and the change of the cells' summed area,
+       * sum_c A_c (det F - 1) (m^2 per m). */
+      std::array<double, 3>
       integrated_nominal_stress(const Mesh::FlatMesh &mesh) const;
 
       /** Stored energy of this process's cells (J/m). */
