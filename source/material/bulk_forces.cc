@@ -89,7 +89,8 @@ namespace pbx
     }
 
     std::array<double, 3>
-    BulkForces::integrated_nominal_stress(const Mesh::FlatMesh &mesh) const
+    BulkForces::integrated_stress_and_area_change(
+      const Mesh::FlatMesh &mesh) const
     {
       std::array<double, 3> integral = {{0, 0, 0}};
       for (unsigned int c = 0; c < mesh.n_cells; ++c)

@@ -65,7 +65,7 @@ namespace pbx
     {
       // One reduction: the two reactions, the integrals of P_xx, P_yy and
       // the cells' area change.
-      const auto            P    = bulk_forces.integrated_nominal_stress(mesh);
+      const auto P = bulk_forces.integrated_stress_and_area_change(mesh);
       std::array<double, 5> sums = {
         {stepping.top_force(), stepping.bottom_force(), P[0], P[1], P[2]}};
       dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums),

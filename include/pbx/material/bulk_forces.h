@@ -107,7 +107,7 @@ namespace pbx
        * area averages; and the change of the cells' summed area,
        * sum_c A_c (det F - 1) (m^2 per m). */
       std::array<double, 3>
-      integrated_nominal_stress(const Mesh::FlatMesh &mesh) const;
+      integrated_stress_and_area_change(const Mesh::FlatMesh &mesh) const;
 
       /** Stored energy of this process's cells (J/m). */
       double
