@@ -15,6 +15,7 @@ namespace pbx
       previous_dn.assign(2 * mesh.n_faces, 0);
       excess_traction.assign(2 * mesh.n_faces, 0);
       turned_over.assign(mesh.n_faces, 0);
+      released.assign(2 * mesh.n_faces, held);
       failures.clear();
       // A pre-cracked specimen: faces failed at t = 0.
       std::array<double, n_interface_types> initial{};
@@ -286,8 +287,10 @@ namespace pbx
                 }
               double *state = &lambda_max[2 * k];
               if (turned_over[k] || (BilinearLaw::failed(state[0]) &&
-                                     BilinearLaw::failed(state[1])))
-                continue; // failed: contact's business
+                                     BilinearLaw::failed(state[1]) &&
+                                     !carries_compression(2 * k) &&
+                                     !carries_compression(2 * k + 1)))
+                continue; // failed and let go: contact's business
               const unsigned int *d                 = &mesh.face_dofs[8 * k];
               const double       *reference_tangent = &mesh.face_tangent[2 * k];
               const FaceFrame     frame(u, d, reference_tangent);
@@ -306,11 +309,17 @@ namespace pbx
                 {
                   double dn, dt, tn, tt;
                   frame.separation(u, d, pair, dn, dt);
-                  const double old_state = state[pair];
+                  const std::size_t j         = 2 * std::size_t(k) + pair;
+                  const double      old_state = state[pair];
                   law.traction(dn, dt, state[pair], tn, tt);
+                  // A failed pair held in compression: K0 continued.
+                  const bool compression_branch =
+                    BilinearLaw::failed(state[pair]) && carries_compression(j);
+                  if (compression_branch)
+                    tn = law.compression_stiffness() * std::min(dn, 0.);
                   const double law_tn = tn;
-                  double      &dn_old = previous_dn[2 * k + pair];
-                  double      &excess = excess_traction[2 * k + pair];
+                  double      &dn_old = previous_dn[j];
+                  double      &excess = excess_traction[j];
                   // The excess of the last evaluation does its second half of
                   // work over this step.
                   if (excess != 0)
@@ -318,8 +327,18 @@ namespace pbx
                       e.crossing_loss += 0.5 * w * excess * (dn - dn_old);
                       excess = 0;
                     }
+                  if (compression_branch && released[j] == releasing)
+                    {
+                      // Released to node-to-segment contact since the last
+                      // evaluation: the energy it holds goes with it.
+                      e.released += release_energy(law, w, dn_old, dn);
+                      released[j] = let_go;
+                      dn_old      = dn;
+                      continue;
+                    }
                   if (old_state > law.parameters().eta0 &&
-                      !BilinearLaw::failed(state[pair]) &&
+                      (!BilinearLaw::failed(state[pair]) ||
+                       compression_branch) &&
                       (dn_old < 0) != (dn < 0))
                     {
                       // Crossing Delta_n = 0 with the law's tractions would
@@ -347,7 +366,9 @@ namespace pbx
                   if (!BilinearLaw::failed(old_state) &&
                       BilinearLaw::failed(state[pair]))
                     {
-                      e.released += w * law.compression_energy(dn);
+                      // Held, the compression energy stays in the face.
+                      if (!compression_branch)
+                        e.released += w * law.compression_energy(dn);
                       failures.emplace_back(k, pair);
                     }
                   if (short_face)
@@ -392,6 +413,7 @@ namespace pbx
           double       dn, dt, tn, tt;
           double      &excess    = excess_traction[2 * k + pair];
           const double old_state = state;
+          const double dn_old    = previous_dn[2 * k + pair];
           frame.separation(u, d, pair, dn, dt);
           // The excess of the last evaluation still does its second half of
           // work.
@@ -403,7 +425,15 @@ namespace pbx
             }
           previous_dn[2 * k + pair] = dn;
           if (BilinearLaw::failed(old_state))
-            continue;
+            {
+              // A held failed pair's compression energy goes too.
+              if (carries_compression(2 * k + pair))
+                {
+                  e.released += release_energy(law, w, dn_old, dn);
+                  released[2 * k + pair] = let_go;
+                }
+              continue;
+            }
           // The energy the pair holds at u, as the ledger counts it; the
           // state advances as in any evaluation, so that what the pair has
           // dissipated up to u is in its fracture energy.
@@ -411,6 +441,7 @@ namespace pbx
           e.released += BilinearLaw::failed(state) ?
                           w * law.compression_energy(dn) :
                           0.5 * w * (tn * dn + tt * dt);
+          released[2 * k + pair] = let_go;
           failures.emplace_back(k, pair);
         }
     }
@@ -470,6 +501,7 @@ namespace pbx
       writer.put(previous_dn);
       writer.put(excess_traction);
       writer.put(turned_over);
+      writer.put(released);
       writer.put(failures);
       writer.put(stiffest);
     }
@@ -481,6 +513,7 @@ namespace pbx
       reader.get_same_size(previous_dn);
       reader.get_same_size(excess_traction);
       reader.get_same_size(turned_over);
+      reader.get_same_size(released);
       reader.get(failures);
       reader.get(stiffest);
     }

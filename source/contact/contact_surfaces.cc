@@ -125,7 +125,55 @@ namespace pbx
     {
       for (const unsigned int dof : dofs)
         slot_of(dof);
-      segments.push_back({dofs, X, phase});
+      if (cell_of_dof.empty())
+        for (unsigned int c = 0; c < mesh.n_cells + mesh.n_ghost_cells; ++c)
+          {
+            const unsigned int *d =
+              c < mesh.n_cells ? &mesh.cell_dofs[6 * c] :
+                                 &mesh.ghost_cell_dofs[6 * (c - mesh.n_cells)];
+            for (unsigned int i = 0; i < 6; ++i)
+              {
+                if (d[i] >= cell_of_dof.size())
+                  cell_of_dof.resize(d[i] + 1, invalid);
+                cell_of_dof[d[i]] = c;
+              }
+          }
+      // The third node of the segment's cell (none for a mesh view without
+      // cells).
+      const unsigned int c =
+        dofs[0] < cell_of_dof.size() ? cell_of_dof[dofs[0]] : invalid;
+      if (c == invalid)
+        {
+          segments.push_back({dofs, X, phase, {{invalid, invalid}}, {{0, 0}}});
+          return segments.size() - 1;
+        }
+      const bool          ghost = c >= mesh.n_cells;
+      const unsigned int *d     = ghost ?
+                                    &mesh.ghost_cell_dofs[6 * (c - mesh.n_cells)] :
+                                    &mesh.cell_dofs[6 * c];
+      const double       *V     = ghost ?
+                                    &mesh.ghost_cell_vertices[6 * (c - mesh.n_cells)] :
+                                    &mesh.cell_vertices[6 * c];
+      unsigned int        apex  = 0;
+      while (apex < 3 && (d[2 * apex] == dofs[0] || d[2 * apex] == dofs[2]))
+        ++apex;
+      AssertThrow(apex < 3, dealii::ExcInternalError());
+      // the apex in the segment's image (a periodic face's plus side is in
+      // its minus side's)
+      double apex_x = V[2 * apex];
+      if (mesh.periodic)
+        {
+          const double L = mesh.side_length;
+          if (apex_x - X[0] > L / 2)
+            apex_x -= L;
+          else if (apex_x - X[0] < -L / 2)
+            apex_x += L;
+        }
+      segments.push_back({dofs,
+                          X,
+                          phase,
+                          {{d[2 * apex], d[2 * apex + 1]}},
+                          {{apex_x, V[2 * apex + 1]}}});
       return segments.size() - 1;
     }
 
@@ -166,6 +214,7 @@ namespace pbx
       AssertIndexRange(k, mesh.n_faces + mesh.n_ghost_faces);
       const unsigned int r = pair_weight.size();
       face_index[k]        = r;
+      pair_face.push_back(k);
       const unsigned int *d =
         is_ghost ? &mesh.ghost_face_dofs[8 * g] : &mesh.face_dofs[8 * k];
       const double *tangent =
@@ -473,7 +522,8 @@ namespace pbx
     ContactSurfaces::finish_constraint(Row<N>          &c,
                                        Record          &record,
                                        const StepState &state,
-                                       const double     held)
+                                       const double     held,
+                                       const double     friction_floor)
     {
       const double *v     = slot_velocity.data();
       const double *v_old = slot_old_velocity.data();
@@ -496,7 +546,18 @@ namespace pbx
       record.wn_before = wn_before;
       record.wn_old    = wn_old;
       record.wt_old    = wt_old;
-      c.jn = c.jt = 0;
+      c.jn = c.jt      = 0;
+      c.friction_floor = friction_floor;
+      if (friction_floor > 0)
+        {
+          // the tangential velocity this row can stop: the sweeps' scale
+          // when no constraint approaches
+          double wt_before = 0;
+          for (unsigned int i = 0; i < N; ++i)
+            wt_before +=
+              c.weight(i) * (tx * v[c.node[i][0]] + ty * v[c.node[i][1]]);
+          sliding = std::max(sliding, std::abs(wt_before));
+        }
       // g(u* + dt dv) = g* + dt B.dv >= held
       c.required = wn_before + (held - record.gap) / state.time_step;
       approach   = std::max(approach, c.required - wn_before);
@@ -560,10 +621,13 @@ namespace pbx
                                                      &pair_tangent[2 * r]))
             {
               for (unsigned int pair = 0; pair < 2; ++pair)
-                if (flags[pair] & failed_flag)
+                if ((flags[pair] & failed_flag) &&
+                    !(flags[pair] & released_flag))
                   {
                     flags[pair] |= released_flag;
                     live_slaves_stale = true;
+                    if (!(flags[pair] & ghost_flag))
+                      releases.emplace_back(pair_face[r], pair);
                   }
               continue;
             }
@@ -585,6 +649,8 @@ namespace pbx
                   // slaves of the partner side, for good.
                   flags[pair] |= released_flag;
                   live_slaves_stale = true;
+                  if (!(flags[pair] & ghost_flag))
+                    releases.emplace_back(pair_face[r], pair);
                   continue;
                 }
               if (flags[pair] & ghost_flag)
@@ -604,7 +670,13 @@ namespace pbx
                 }
               const double dn_old = dn - dt * wn;
               const double held   = std::min(0., dn_old);
-              if (dn >= held)
+              // The impulse of the compression penalty over the step
+              // (set_pair_penalty()) bounds the friction too, whether or not
+              // the pair approaches.
+              const double mu = laws.friction_coefficient(type);
+              const double friction_floor =
+                -mu * dt * pair_weight[r] * pair_penalty[type] * held;
+              if (dn >= held && !(friction_floor > 0))
                 continue;
               // Gap gradient: -n on the minus node and +n on the plus node,
               // with n held fixed. (Differentiating n too would couple the
@@ -621,12 +693,12 @@ namespace pbx
                 }
               c.nx            = frame.nx;
               c.ny            = frame.ny;
-              c.mu            = laws.friction_coefficient(type);
+              c.mu            = mu;
               record.gap      = dn;
               record.type     = type;
               record.phase[0] = pair_phase[2 * r];
               record.phase[1] = pair_phase[2 * r + 1];
-              finish_constraint(c, record, state, held);
+              finish_constraint(c, record, state, held, friction_floor);
               ++n_closed_pairs;
             }
         }
@@ -655,6 +727,17 @@ namespace pbx
             segment_ends[4 * k + i] = position(m.dofs[i], m.X[i]);
         }
       const double *ends = segment_ends.data();
+      segment_apex.resize(2 * n_segments);
+      for (unsigned int k = 0; k < n_segments; ++k)
+        {
+          const Segment &m = segments[k];
+          for (unsigned int i = 0; i < 2; ++i)
+            segment_apex[2 * k + i] =
+              m.apex_dofs[0] == invalid ?
+                std::numeric_limits<double>::quiet_NaN() :
+                position(m.apex_dofs[i], m.apex_X[i]);
+        }
+      const double *apex = segment_apex.data();
       // A slave can touch when its process owns it and it has no node pair
       // or its pair has been released, which is for good.
       if (live_slaves_stale)
@@ -755,6 +838,37 @@ namespace pbx
                 best_distance = distance[j];
                 closest       = j;
               }
+          // A slave inside the cell of a facing segment has entered that
+          // cell, whichever segment is closest: the least deep of those. (In
+          // a band of small failed cells the closest segment is often one
+          // the slave is in front of, while it is inside another cell.)
+          double least_depth = std::numeric_limits<double>::max();
+          for (unsigned int j = 0; j < n_candidates; ++j)
+            {
+              if (distance[j] == std::numeric_limits<double>::max())
+                continue;
+              const std::size_t k  = std::size_t(segment[j]);
+              const double      x1 = ends[4 * k] + shift[j];
+              const double      y1 = ends[4 * k + 1];
+              const double      x2 = ends[4 * k + 2] + shift[j];
+              const double      y2 = ends[4 * k + 3];
+              const double      x3 = apex[2 * k] + shift[j];
+              const double      y3 = apex[2 * k + 1];
+              // the cell is counter-clockwise (x1, x2, x3)
+              const double c1 = (x2 - x1) * (ys - y1) - (y2 - y1) * (xs - x1);
+              const double c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
+              const double c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
+              // (false for a segment without a cell: its apex is NaN)
+              if (!(c1 > 0. && c2 > 0. && c3 > 0.))
+                continue;
+              const double depth =
+                c1 / std::sqrt((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1));
+              if (depth < least_depth)
+                {
+                  least_depth = depth;
+                  closest     = j;
+                }
+            }
           sl.master = invalid;
           if (closest == invalid)
             continue;
@@ -1010,7 +1124,7 @@ namespace pbx
           const double djn =
             std::max(-c.jn, (c.required - wn) * c.inverse_diagonal);
           c.jn += djn;
-          const double limit = c.mu * c.jn;
+          const double limit = c.mu * c.jn + c.friction_floor;
           const double jt =
             std::min(limit, std::max(-limit, c.jt - wt * c.inverse_diagonal));
           const double djt = jt - c.jt;
@@ -1040,9 +1154,11 @@ namespace pbx
                           invalid);
       n_closed_pairs = n_active_slaves = n_closed_slaves = 0;
       approach                                           = 0;
-      max_penetration                                    = 0;
-      largest_motion                                     = 0;
-      n_heated                                           = 0;
+      sliding                                            = 0;
+      releases.clear();
+      max_penetration = 0;
+      largest_motion  = 0;
+      n_heated        = 0;
 
       const MPI_Comm comm = scratch.get_mpi_communicator();
       if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
@@ -1061,8 +1177,18 @@ namespace pbx
         }
       state.force->zero_out_ghost_values();
       // The largest correction asked for: the scale of the sweeps'
-      // tolerance, and zero if there is nothing to correct anywhere.
-      approach = dealii::Utilities::MPI::max(approach, comm);
+      // tolerance, and zero if there is nothing to correct anywhere. Where
+      // no constraint approaches, the tangential velocity of the pairs that
+      // rub under their compression penalty (set_pair_penalty()).
+      {
+        const std::array<double, 2> local = {{approach, sliding}};
+        std::array<double, 2>       global;
+        dealii::Utilities::MPI::max(
+          dealii::ArrayView<const double>(local.data(), 2),
+          comm,
+          dealii::ArrayView<double>(global.data(), 2));
+        approach = global[0] > 0. ? global[0] : global[1];
+      }
       n_sweeps = 0;
       if (approach == 0.)
         return;
@@ -1219,6 +1345,7 @@ namespace pbx
       archive(s.pair_slave_base);
       archive(s.pair_segment_base);
       archive(s.pair_order);
+      archive(s.pair_face);
       archive(s.segments);
       archive(s.slaves);
       {

@@ -314,6 +314,13 @@ namespace pbx
                                     loading.confined),
             Contact::HeatPartition(thermal));
           contact->collect_heat(heat_parameters.mode != Heat::Mode::off);
+          // Closed cracks carry compression by the intact faces' penalty K0
+          // until contact releases their pairs (doc/contact.md).
+          std::array<double, Cohesive::n_interface_types> k0;
+          for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
+            k0[t] = cohesive->law(t).compression_stiffness();
+          contact->set_pair_penalty(k0);
+          cohesive_forces.hold_failed_pairs();
         }
       if (heat_parameters.mode != Heat::Mode::off)
         {

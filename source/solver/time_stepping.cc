@@ -383,6 +383,9 @@ namespace pbx
       state.inverse_mass = &model.mesh->free_inverse_mass;
       contact.correct(state, contact_scratch);
       stats.contact_sweeps += contact.last_sweeps();
+      // released pairs no longer carry their compression penalty
+      for (const auto &[k, pair] : contact.new_releases())
+        model.cohesive_forces->release_pair(k, pair);
       const auto &step = contact.step_ledger();
       // what the contact pushed on the top nodes the impactor pushes back
       for (const auto &[i, j] : step.boundary_impulses)

@@ -13,7 +13,8 @@
 // whose two sides turn by more than a right angle against each other
 // releases its pairs to node-to-segment contact, and a held penetration is
 // measured along the normal of the step, so that a face that turns does not
-// push it out.
+// push it out. A slave inside the cell of a failed side is held against
+// that side, also where it lies just above another, closer side.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -168,6 +169,58 @@ main(int argc, char **argv)
       support += impulse;
     check(relative_error(-support, 2 * m * 1e-3 * h / dt) < 1e-9,
           "the prescribed segment takes the impulse");
+  }
+
+  {
+    // A slave inside the cell of a failed side is held against that side
+    // even where another facing side is closer: a released node a+ of face
+    // 0 at (1.2 h, -0.1 h), inside the lower cell of face 1 (vertices
+    // (h, 0), (2 h, 0), (1.5 h, -0.5 h)), 0.05 h above face 2's lower side,
+    // moved to y = -0.15 h under it, moving down by delta in the step (b+
+    // along, so that its own side still faces down). The other nodes are
+    // held (zero inverse mass).
+    Strip strip(3, h, pbx::Cohesive::grain, 0, false);
+    strip.view.side_length = 100 * h;
+    std::vector<unsigned int> cell_dofs =
+      {0, 1, 4, 5, 24, 25, 8, 9, 12, 13, 26, 27};
+    std::vector<double> cell_vertices =
+      {0, 0, h, 0, 0.5 * h, -0.5 * h, h, 0, 2 * h, 0, 1.5 * h, -0.5 * h};
+    strip.view.n_cells       = 2;
+    strip.view.cell_dofs     = cell_dofs.data();
+    strip.view.cell_vertices = cell_vertices.data();
+    ContactSurfaces contact(laws_with(mu), strip.view);
+    for (unsigned int face = 0; face < 3; ++face)
+      for (unsigned int pair = 0; pair < 2; ++pair)
+        contact.register_failed_pair(face, pair);
+    OneCorrection step(28, m, dt);
+    for (unsigned int i = 0; i < 28; ++i)
+      step.inverse_mass[i] = i == 2 || i == 3 ? 1 / m : 0.;
+    step.u[16]         = -h; // a- of face 2 to (h, -0.15 h)
+    step.u[17]         = -0.15 * h;
+    step.u[20]         = -1.6 * h; // b- of face 2 to (1.4 h, -0.15 h)
+    step.u[21]         = -0.15 * h;
+    const double delta = 1e-3 * h;
+    step.u[2]          = 1.2 * h;
+    step.u[3]          = -0.1 * h;
+    step.u[6]          = 1.2 * h; // b+ along, to (2.2 h, -0.1 h)
+    step.u[7]          = -0.1 * h;
+    step.v[3]          = -delta / dt;
+    step.correct(contact);
+    const unsigned int s      = contact.slave_of_face_node(0, 2);
+    const unsigned int master = contact.master_of(s);
+    std::cout << "a+ of face 0 inside the lower cell of face 1: held against "
+              << (master == contact.segment_of_face(1, 0) ?
+                    "its side" :
+                  master == contact.segment_of_face(2, 0) ?
+                    "face 2's lower side" :
+                    "nothing")
+              << ", moved by " << rounded((step.u[3] + 0.1 * h) / delta, 9)
+              << " x the approach\n";
+    check(master == contact.segment_of_face(1, 0),
+          "inside a cell, held against that cell's failed side, not judged by "
+          "the closer side it is above");
+    check(std::abs(step.u[3] + 0.1 * h - delta) < 1e-9 * delta,
+          "its approach stopped");
   }
 
   {

@@ -228,6 +228,8 @@ main(int argc, char **argv)
       "subsection Geometry\n set Side length = 0.3e-3\n"
       " set Element size = 30e-6\nend\n"
       "subsection Microstructure\n set Type = uniform\nend\n"
+      // slow, so that it is still running when the signal comes
+      "subsection Loading\n set Impact velocity = 1\nend\n"
       "subsection Time\n set End time = 1e-3\nend\n"
       "subsection Output\n set Directory = " +
       out + "\n set Field interval = 0\n set Test mode = true\nend\n");

@@ -7,10 +7,11 @@
 // 1000 K, and no node may pass the impactor face or the anvil. Faces fail
 // and slide, so node pairs and node-to-segment contact
 // across the partition boundary are both exercised: on 1 and 2 processes
-// the energies at 0.5 us (5 % strain, contact already active) agree to the
-// printed digits. (Later, fracture and stick-slip make the run sensitive to
-// round-off: a 1e-9 change of the impact velocity changes the kinetic energy
-// at 1.3 us by 2 %, as much as the partition does.)
+// the energies agree to the printed digits, confined at 0.5 us (5 % strain)
+// and unconfined at 0.26 us (2.6 %), contact already active in both.
+// (Later, fracture and stick-slip make the run sensitive to round-off: a
+// 1e-9 change of the impact velocity changes the kinetic energy at 1.3 us by
+// 2 %, as much as the partition does.)
 
 #include "../simulation_helper.h"
 #include "../tests.h"
@@ -39,6 +40,12 @@ main(int argc, char **argv)
         sides +
         "\n set Impact velocity = 100\n set Ramp time = 2e-7\nend\n"
         "subsection Output\n set Test mode = true\nend\n");
+      // Unconfined, from about 0.32 us on, fracture with stick-slip on the
+      // free-standing specimen amplifies round-off: a change of the impact
+      // velocity by one unit in the last place moves the kinetic energy by
+      // 4e-5 at 0.37 us, as far as 2 processes do, so later digits carry no
+      // meaning.
+      const unsigned int printed = sides == "confined" ? 25 : 13;
       std::vector<std::pair<double, double>> rows; // (W, residual)
       bool                                   reached = true;
       std::string                            stopped;
@@ -49,20 +56,20 @@ main(int argc, char **argv)
               s->advance_to(i * 2e-8);
               const auto e = s->energies();
               rows.emplace_back(e.external_work, e.residual());
-              if (i == 25)
+              if (i == printed)
                 {
                   const auto failed = s->failed_faces();
                   std::cout
-                    << sides << " at 0.5 us: failed faces " << failed[0] << "/"
-                    << failed[1] << "/" << failed[2]
-                    << ", energies (J/m): external "
+                    << sides << " at " << rounded(i * 0.02, 2)
+                    << " us: failed faces " << failed[0] << "/" << failed[1]
+                    << "/" << failed[2] << ", energies (J/m): external "
                     << rounded(e.external_work, 6) << ", kinetic "
                     << rounded(e.kinetic, 6) << ", friction "
                     << rounded(e.friction[0] + e.friction[1] + e.friction[2], 6)
                     << ", contact loss " << rounded(e.contact_loss, 4)
                     << std::endl;
                   check(e.friction[0] + e.friction[1] + e.friction[2] > 0,
-                        sides + ": faces in contact by 0.5 us");
+                        sides + ": faces in contact by then");
                 }
             }
         }

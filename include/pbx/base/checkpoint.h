@@ -46,8 +46,9 @@ namespace pbx
      * and which faces failed as a whole when their sides turned over; 4:
      * the support planes keep how far the nodes they do not check are; 5:
      * the binder history in blocks of cells, value by value; 6: the history
-     * rows keep the cells' area change. */
-    constexpr unsigned int format_version = 6;
+     * rows keep the cells' area change; 7: the cohesive faces keep which
+     * failed pairs contact released, contact the face of each pair. */
+    constexpr unsigned int format_version = 7;
 
     /** One process's state, in named parts, as bytes. */
     class Writer

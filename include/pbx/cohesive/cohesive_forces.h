@@ -5,6 +5,7 @@
 #include <pbx/cohesive/bilinear_law.h>
 #include <pbx/mesh/flat_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <utility>
 #include <vector>
@@ -38,8 +39,19 @@ namespace pbx
      * (T_n = K0 Delta_n; the excess over the law is remembered): every
      * crossing then loses energy or none. The differences are booked
      * (StepEnergies::crossing_loss) and the ledger closes (doc/theory.md,
-     * "Damaged faces crossing Delta_n = 0"). A face whose two
-     * pairs have failed is skipped: it is the contact module's. So is a
+     * "Damaged faces crossing Delta_n = 0").
+     *
+     * A failed pair has no traction in tension or shear. With
+     * hold_failed_pairs() (contact on) it keeps the compression branch,
+     * T_n = K0 min(Delta_n, 0), with its crossings of Delta_n = 0 treated
+     * as a damaged pair's (K_s = 0), until contact releases it to
+     * node-to-segment contact (release_pair()): closed cracks then carry
+     * compression as the intact faces do, and a penetration that the
+     * contact corrector leaves is pushed back by a conservative force
+     * rather than held for good (doc/contact.md, "Chains of held pairs").
+     * At the release the compression energy it holds goes (released).
+     * Without contact a failed pair carries nothing, and a face whose two
+     * pairs have failed is skipped. So is a
      * face whose two sides have turned by more than a right angle against
      * each other (FaceFrame::sides_turned_over(): a crack opened past its
      * tip about the one pair still holding): it fails as a whole, its
@@ -56,10 +68,11 @@ namespace pbx
       /** What a force evaluation adds to the ledger (J/m). */
       struct StepEnergies
       {
-        /** Compression energy of the pairs that failed in this evaluation,
-         * and the energy held by the pairs of faces that turned over: it
-         * goes with the failure (contact holds a failed pair without
-         * storing energy). */
+        /** Compression energy of the pairs that failed in this evaluation
+         * (without hold_failed_pairs()) or that contact released since the
+         * last one (with it), and the energy held by the pairs of faces
+         * that turned over: it goes with the failure or the release
+         * (contact holds a pair without storing energy). */
         double released = 0;
         /** Elastic energy stored in the faces, if asked for. */
         double recoverable = 0;
@@ -98,6 +111,32 @@ namespace pbx
                  const CohesiveLaws   &laws,
                  const double         *u,
                  double               *f);
+
+      /**
+       * Failed pairs keep the compression branch T_n = K0 min(Delta_n, 0)
+       * until release_pair() (the class documentation): the normal response
+       * of a closed crack when contact is on. Call before the first
+       * add_forces().
+       */
+      void
+      hold_failed_pairs()
+      {
+        hold_failed = true;
+      }
+
+      /**
+       * Contact released failed pair @p pair of face @p k to node-to-segment
+       * contact, for good: from the next add_forces() on it carries nothing,
+       * and that evaluation books the compression energy it held
+       * (StepEnergies::released, release_energy()).
+       */
+      void
+      release_pair(const unsigned int k, const unsigned int pair)
+      {
+        unsigned char &r = released[2 * k + pair];
+        if (r == held)
+          r = releasing;
+      }
 
       /** The stiffest face moment of the last add_forces(): the face and
        * the ratio of its moment's stiffness to the penalty's, about
@@ -189,6 +228,40 @@ namespace pbx
       std::vector<unsigned char>                         turned_over;
       std::vector<std::pair<unsigned int, unsigned int>> failures;
       std::pair<unsigned int, double> stiffest = {invalid_face, 0.};
+
+      /** Failed pairs in compression carry K0 (hold_failed_pairs()). */
+      bool hold_failed = false;
+      /** States of released: a failed pair still carrying compression, one
+       * released whose energy is still to be booked, one done with. */
+      static constexpr unsigned char held = 0, releasing = 1, let_go = 2;
+      /** Per pair: held, releasing or let_go (release_pair()). */
+      std::vector<unsigned char> released;
+
+      /**
+       * What a held failed pair takes with it when its force is dropped at
+       * the evaluation at @p dn after one at @p dn_old (m), with weight
+       * @p w (m): its compression energy at dn_old less the trapezoidal work
+       * of its force over the step, K0 w min(dn_old, 0) dn / 2 (J/m), so
+       * that the ledger closes (the same as the crossing of Delta_n = 0,
+       * doc/theory.md).
+       */
+      static double
+      release_energy(const BilinearLaw &law,
+                     const double       w,
+                     const double       dn_old,
+                     const double       dn)
+      {
+        return 0.5 * w * law.compression_stiffness() * std::min(dn_old, 0.) *
+               dn;
+      }
+
+      /** Whether pair @p j carries the compression branch of a failed pair
+       * (failed, held by hold_failed_pairs() and not let go). */
+      bool
+      carries_compression(const std::size_t j) const
+      {
+        return hold_failed && released[j] != let_go;
+      }
 
       /** Fail face @p k, whose sides turned over, as a whole: the pairs
        * still holding advance their state at @p u one last time and hand

@@ -162,11 +162,14 @@ namespace pbx
      *   mid-surface has shrunk to half its length, or whose face's two
      *   sides have turned by more than a right angle against each other
      *   (Cohesive::FaceFrame::sides_turned_over(): the frame gives no
-     *   normal to hold the pair along); all for good. A slave
-     *   s is judged against the closest segment facing its own side (not
-     *   containing s), with xi = (x_s - x_1).e/|e|^2 in [0, 1] and
-     *   g = (x_s - x_1).n, and at most search_margin h behind it; the gap
-     *   gradient is (n, -(1-xi) n, -xi n) on (s, 1, 2).
+     *   normal to hold the pair along); all for good. A slave s inside
+     *   the cell of a segment facing its own side (the triangle of the
+     *   segment and the cell's third node) is judged against that segment
+     *   (the least deep of several); otherwise against the closest segment
+     *   facing its own side (not containing s), with
+     *   xi = (x_s - x_1).e/|e|^2 in [0, 1] and g = (x_s - x_1).n, and at
+     *   most search_margin h behind it; the gap gradient is
+     *   (n, -(1-xi) n, -xi n) on (s, 1, 2).
      *
      * <h3>Corrector</h3>
      * With the gap g* at the predicted positions and g^n at the start of
@@ -176,7 +179,9 @@ namespace pbx
      * approach of this step is stopped, and a penetration the step starts
      * with (a face that failed in compression, a change of segment) is
      * held, not pushed out, so that a correction never releases energy it
-     * did not take. With B the gap gradient and
+     * did not take. (With set_pair_penalty() a failed pair's penetration
+     * is pushed back by its conservative compression penalty in the face
+     * loop, not by the corrector.) With B the gap gradient and
      * M the lumped mass, the impulse J >= 0 along B, with Coulomb friction
      * |J_t| <= mu J_n along the tangent, changes the velocity by
      * M^-1 B^T J and the position by dt times that. Constraints that share
@@ -251,6 +256,29 @@ namespace pbx
       register_failed_pair(const unsigned int face, const unsigned int pair)
       {
         pending.push_back(2 * face + pair);
+      }
+
+      /**
+       * Failed pairs carry compression as a penalty K0 min(Delta_n, 0) of
+       * their interface type (@p stiffness, Pa/m) in the face loop
+       * (Cohesive::CohesiveForces::hold_failed_pairs()) until they are
+       * released: their Coulomb bound then includes the impulse of that
+       * force over the step, |J_t| <= mu (J_n + dt w K0 max(0, -g^n)), and
+       * a pair that starts the step penetrated is a constraint even when it
+       * does not approach. Zero (the default): no penalty.
+       */
+      void
+      set_pair_penalty(const std::array<double, 3> &stiffness)
+      {
+        pair_penalty = stiffness;
+      }
+
+      /** (face, pair) of this process's faces whose failed pairs the last
+       * correct() released to node-to-segment contact. */
+      const std::vector<std::pair<unsigned int, unsigned int>> &
+      new_releases() const
+      {
+        return releases;
       }
 
       /** Whether any face has been handed over on this process (its own
@@ -370,6 +398,10 @@ namespace pbx
         std::array<unsigned int, 4> dofs; //!< (ux, uy) of node 1, node 2
         std::array<double, 4>       X;    //!< reference coordinates (m)
         unsigned char               phase;
+        /** (ux, uy) and reference coordinates (m) of the third node of the
+         * segment's cell: a slave inside that triangle is in it. */
+        std::array<unsigned int, 2> apex_dofs;
+        std::array<double, 2>       apex_X;
       };
 
       /** Candidate segments of one slave, as two arrays so that the
@@ -418,7 +450,7 @@ namespace pbx
        * (2 for a node pair, 3 for node-to-segment) with gap gradient
        * B_i = w_i n and tangent direction w_i t. Only what the sweeps use,
        * so that a network of closed cracks streams as few bytes as possible
-       * through them (80 bytes a node pair); the rest is in Record. t is n
+       * through them (88 bytes a node pair); the rest is in Record. t is n
        * turned by a right angle, clockwise for a node pair (n = (-t_y, t_x)
        * of Cohesive::FaceFrame) and counterclockwise for node-to-segment
        * (the segment's outward normal n = (t_y, -t_x)).
@@ -454,6 +486,10 @@ namespace pbx
         double       inverse_diagonal; //!< 1/D, 0 without mass
         double       mu;               //!< Coulomb coefficient
         double       jn, jt;           //!< accumulated impulses (N s/m)
+        /** mu times the normal impulse of the pair's compression penalty
+         * over the step (N s/m): |J_t| <= mu J_n + this (set_pair_penalty();
+         * 0 for node-to-segment). */
+        double friction_floor;
       };
 
       /** What is read of a contact only before and after the sweeps. */
@@ -534,7 +570,8 @@ namespace pbx
       finish_constraint(Row<N>          &c,
                         Record          &record,
                         const StepState &state,
-                        const double     held);
+                        const double     held,
+                        const double     friction_floor = 0);
 
       /** Copy u, v and v^{n-1/2,+} of every slot from the state, 1/m of new
        * ones, and zero the counts of the constraints at the slots. */
@@ -599,6 +636,14 @@ namespace pbx
        * pair constraints are built, so that their gathers run through
        * memory rather than jump (faces register in the order they fail). */
       std::vector<unsigned int> pair_order;
+      /** The face of each registered face (MeshView numbering, ghost faces
+       * from n_faces on). */
+      std::vector<unsigned int> pair_face;
+      /** K0 of the failed pairs' compression penalty by interface type
+       * (Pa/m), 0 without one (set_pair_penalty()). */
+      std::array<double, 3> pair_penalty = {{0., 0., 0.}};
+      /** The releases of the last correct() (new_releases()). */
+      std::vector<std::pair<unsigned int, unsigned int>> releases;
 
       // Node-to-segment contact
       std::vector<Segment>    segments;
@@ -607,6 +652,11 @@ namespace pbx
       /** Current (x1, y1, x2, y2) of every segment (m), the scratch of
        * collect_slave_constraints(). */
       std::vector<double> segment_ends;
+      /** Current (x, y) of every segment's apex (m), the same scratch. */
+      std::vector<double> segment_apex;
+      /** Owned cell c, or ghost cell n_cells + g, of every dof; built with
+       * the first segment. */
+      std::vector<unsigned int> cell_of_dof;
       /** Distance of each candidate of a slave, the scratch of
        * collect_slave_constraints(). */
       std::vector<double>                            candidate_distance;
@@ -648,6 +698,9 @@ namespace pbx
       /** The largest approach velocity, required - B.v^{n+1/2,-}, of the
        * step's constraints (m/s): the scale of the sweeps' tolerance. */
       double approach = 0;
+      /** The largest tangential velocity of the rows with a friction floor
+       * (m/s): the scale of the tolerance when nothing approaches. */
+      double sliding = 0;
       /** v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n of each slot. */
       std::vector<double> slot_old_velocity;
       /**
