@@ -406,7 +406,10 @@ namespace pbx
                               const unsigned int *d,
                               StepEnergies       &e)
     {
-      turned_over[k] = 1;
+      // (A face whose two pairs had failed, held in compression, only
+      // lets them go: it failed before.)
+      turned_over[k] = !(BilinearLaw::failed(lambda_max[2 * k]) &&
+                         BilinearLaw::failed(lambda_max[2 * k + 1]));
       for (unsigned int pair = 0; pair < 2; ++pair)
         {
           double      &state = lambda_max[2 * k + pair];

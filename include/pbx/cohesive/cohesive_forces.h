@@ -265,7 +265,9 @@ namespace pbx
 
       /** Fail face @p k, whose sides turned over, as a whole: the pairs
        * still holding advance their state at @p u one last time and hand
-       * the energy they hold to @p e (released), and go to new_failures().
+       * the energy they hold to @p e (released), and go to new_failures();
+       * failed pairs held in compression let go, with their energy. A face
+       * whose pairs had both failed is not counted as turned over.
        */
       void
       turn_over(const unsigned int  k,
