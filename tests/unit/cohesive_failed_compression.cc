@@ -35,19 +35,12 @@ namespace
   constexpr double       v0[2]   = {5, 3}; // speed of the nodes of a pair
   constexpr unsigned int n_steps = 40;     // at the stable step
 
-  struct Motion
-  {
-    double u[8] = {}, v[8] = {}, f[8] = {};
-  };
+  using Motion = pbx_tests::FaceMotion;
 
-  /** m v^{n-1/2} . v^{n+1/2} / 2 at step n. */
   double
   kinetic(const Motion &s, const double dt)
   {
-    double e = 0;
-    for (unsigned int i = 0; i < 8; ++i)
-      e += 0.5 * m * s.v[i] * s.v[i] - dt * dt * s.f[i] * s.f[i] / (8 * m);
-    return e;
+    return pbx_tests::shadow_kinetic(s, m, dt);
   }
 
   double
