@@ -604,7 +604,8 @@ namespace pbx
       void
       write_slots(const StepState &state) const;
 
-      const ContactLaws  &laws;
+      /** A copy: the surfaces outlive whatever laws they were built from. */
+      const ContactLaws   laws;
       const MeshView      mesh;
       const HeatPartition partition;
       const double        margin;
