@@ -64,7 +64,10 @@ namespace pbx
         alignas(64) unsigned char elastic[block_size];
         /** 1 for a face with a damaged pair that has not failed. */
         alignas(64) unsigned char damaged[block_size];
-        /** Whether any face of the block has one. */
+        /** 1 for a failed pair held in compression, not being released:
+         * T_n = K0 min(Delta_n, 0), T_t = 0. */
+        alignas(64) unsigned char held_failed[2][block_size];
+        /** Whether any face of the block has a damaged pair. */
         bool any_damaged = false;
         /** The faces' displacements, tangents and states, copied to
          * contiguous arrays first: the SIMD loop then has no gathers,
@@ -72,12 +75,27 @@ namespace pbx
         alignas(64) double ud[8][block_size];
         alignas(64) double reference[2][block_size];
         alignas(64) double state[2][block_size];
+        /** Delta_n of the last evaluation, and 1 where no excess traction
+         * is left: a pair that crosses Delta_n = 0 or has an excess to work
+         * off is the general path's. Copied here so that they stream, not
+         * read face by face (a cache miss each where few faces need them). */
+        alignas(64) double previous[2][block_size];
+        alignas(64) unsigned char no_excess[2][block_size];
 
+        /**
+         * @p hold: whether failed pairs are held in compression; then a
+         * failed pair whose entry of @p released is 0 (CohesiveForces::held)
+         * is held still.
+         */
         void
         evaluate(const Mesh::FlatMesh            &mesh,
                  const BilinearLaw::ElasticRange *ranges,
                  const double                    *lambda_max,
                  const unsigned char             *turned_over,
+                 const bool                       hold,
+                 const unsigned char             *released,
+                 const double                    *previous_dn,
+                 const double                    *excess_traction,
                  const double                    *u,
                  const unsigned int               first,
                  const unsigned int               n)
@@ -86,7 +104,8 @@ namespace pbx
           const double       *tangents = &mesh.face_tangent[2 * first];
           const double        eta0 =
             std::min({ranges[0].eta0, ranges[1].eta0, ranges[2].eta0});
-          any_damaged = false;
+          any_damaged     = false;
+          bool any_failed = false;
           for (unsigned int i = 0; i < n; ++i)
             {
               const unsigned int *d = dofs + 8 * i;
@@ -99,18 +118,34 @@ namespace pbx
                   reference[p][i] = tangents[2 * i + p];
                   state[p][i]     = lambda_max[k + p];
                   damaged[i] |= state[p][i] > eta0 && state[p][i] < 1.;
+                  any_failed |= state[p][i] >= 1.;
                 }
               any_damaged |= damaged[i];
             }
-          // Blocks without a damaged pair (failed ones leave their faces
-          // to the general path) in lanes that need no division.
+          // a pair damaged, or failed and held
+          const bool beyond = any_damaged || (hold && any_failed);
+          if (beyond)
+            for (unsigned int i = 0; i < n; ++i)
+              for (unsigned int p = 0; p < 2; ++p)
+                {
+                  const std::size_t k = 2 * std::size_t(first + i) + p;
+                  held_failed[p][i] =
+                    hold && state[p][i] >= 1. && released[k] == 0;
+                  previous[p][i]  = previous_dn[k];
+                  no_excess[p][i] = excess_traction[k] == 0;
+                }
+          // Blocks without a damaged pair in lanes that need no division;
+          // blocks with every pair undamaged without the checks of
+          // crossings.
           if (any_damaged)
-            evaluate_lanes<false>(mesh, ranges, turned_over, first, n);
+            evaluate_lanes<false, true>(mesh, ranges, turned_over, first, n);
+          else if (beyond)
+            evaluate_lanes<true, true>(mesh, ranges, turned_over, first, n);
           else
-            evaluate_lanes<true>(mesh, ranges, turned_over, first, n);
+            evaluate_lanes<true, false>(mesh, ranges, turned_over, first, n);
         }
 
-        template <bool undamaged>
+        template <bool undamaged, bool crossings>
         void
         evaluate_lanes(const Mesh::FlatMesh            &mesh,
                        const BilinearLaw::ElasticRange *ranges,
@@ -179,12 +214,28 @@ namespace pbx
                 const double dn = jx * nx + jy * ny;
                 const double dt = jx * tx + jy * ty;
                 double       tn, tt;
-                fast &= BilinearLaw::elastic_traction<undamaged>(r,
-                                                                 state[p][i],
-                                                                 dn,
-                                                                 dt,
-                                                                 tn,
-                                                                 tt);
+                const bool   elastic =
+                  BilinearLaw::elastic_traction<undamaged>(r,
+                                                           state[p][i],
+                                                           dn,
+                                                           dt,
+                                                           tn,
+                                                           tt);
+                if (crossings)
+                  {
+                    // a failed pair held in compression: K0 continued
+                    const bool compression = held_failed[p][i] != 0;
+                    tn   = compression ? r.k0 * std::min(dn, 0.) : tn;
+                    tt   = compression ? 0. : tt;
+                    fast = fast & (elastic | compression);
+                    // no crossing of Delta_n = 0 by a damaged or failed
+                    // pair, no excess left (an undamaged pair has none)
+                    fast = fast & (no_excess[p][i] != 0) &
+                           ((state[p][i] <= r.eta0) |
+                            ((previous[p][i] < 0) == (dn < 0)));
+                  }
+                else
+                  fast = fast & elastic;
                 // FaceFrame::add_pair_force()
                 fx[p][i] = w * (tn * nx + tt * tx);
                 fy[p][i] = w * (tn * ny + tt * ty);
@@ -217,6 +268,7 @@ namespace pbx
       BilinearLaw::ElasticRange ranges[n_interface_types];
       for (unsigned int t = 0; t < n_interface_types; ++t)
         ranges[t] = laws.law(t).elastic_range();
+      static_assert(held == 0, "ElasticBlock::evaluate() reads held as 0");
       ElasticBlock block;
       for (unsigned int first = 0; first < n_faces; first += block_size)
         {
@@ -228,6 +280,10 @@ namespace pbx
                            ranges,
                            lambda_max.data(),
                            turned_over.data(),
+                           hold_failed,
+                           released.data(),
+                           previous_dn.data(),
+                           excess_traction.data(),
                            u,
                            first,
                            n_block);
@@ -241,22 +297,10 @@ namespace pbx
                     __builtin_prefetch(f + ahead[i], 1);
                 }
               const unsigned int i = k - first;
-              // A damaged pair with an excess traction left to work off, or
-              // that crosses Delta_n = 0, is the general path's.
-              bool settled = block.elastic[i];
-              if (settled && block.damaged[i])
-                {
-                  const double eta0 =
-                    laws.law(mesh.face_type[k]).parameters().eta0;
-                  for (unsigned int pair = 0; pair < 2; ++pair)
-                    {
-                      const std::size_t j = 2 * std::size_t(k) + pair;
-                      settled =
-                        settled && excess_traction[j] == 0 &&
-                        (lambda_max[j] <= eta0 ||
-                         (previous_dn[j] < 0) == (block.dn[pair][i] < 0));
-                    }
-                }
+              // (A damaged or held failed pair with an excess traction left
+              // to work off, or that crosses Delta_n = 0, is the general
+              // path's: ElasticBlock.)
+              const bool settled = block.elastic[i];
               if (settled)
                 {
                   // What the loop below does for such a face (no excess, no

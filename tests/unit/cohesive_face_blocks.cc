@@ -13,7 +13,11 @@
 // energies must be the same to the bit. The test fails when the blocks
 // take a face the general path must evaluate: a short face (its moment is
 // watched), a pair off the elastic branch, a damaged pair that crosses
-// Delta_n = 0 or has an excess traction left to work off.
+// Delta_n = 0 or has an excess traction left to work off. The same again
+// with failed pairs held in compression (hold_failed_pairs(), contact on):
+// held failed pairs go through the blocks too (T_n = K0 min(Delta_n, 0)),
+// unless they cross Delta_n = 0, have an excess left or are being released
+// (release_pair(), here every third failed pair after each evaluation).
 
 #include <pbx/cohesive/cohesive_forces.h>
 
@@ -47,12 +51,14 @@ namespace
   };
 } // namespace
 
-int
-main()
+/** The faces driven through ten evaluations by the blocks and face by face;
+ * with @p hold, failed pairs are held in compression and some released. */
+void
+run(const CohesiveLaws &laws, const bool hold)
 {
-  dealii::ParameterHandler prm;
-  CohesiveLaws::declare_parameters(prm);
-  const CohesiveLaws laws(prm);
+  std::cout << (hold ? "failed pairs held in compression:" :
+                       "failed pairs carry nothing:")
+            << std::endl;
 
   constexpr unsigned int n_nodes = 180, n_faces = 333;
   constexpr double       h = 30e-6; // face length (m)
@@ -114,6 +120,12 @@ main()
   CohesiveForces blocks, single;
   blocks.initialize(mesh, laws);
   single.initialize(mesh, laws);
+  if (hold)
+    {
+      blocks.hold_failed_pairs();
+      single.hold_failed_pairs();
+    }
+  unsigned int        n_failures = 0, n_released = 0;
   std::vector<double> u(n_dofs), direction(n_dofs);
   for (double &d : direction)
     d = 2 * random() - 1;
@@ -173,6 +185,15 @@ main()
           else
             ++n_damaged;
         }
+      // every third pair that failed so far released, in both copies
+      if (hold)
+        for (const auto &[k, pair] : blocks.new_failures())
+          if (n_failures++ % 3 == 0)
+            {
+              blocks.release_pair(k, pair);
+              single.release_pair(k, pair);
+              ++n_released;
+            }
       n_crossing += eb.crossing_loss != 0.;
       n_short += blocks.stiffest_moment().first != CohesiveForces::invalid_face;
       std::cout << "evaluation " << call << ": faces failed "
@@ -184,13 +205,25 @@ main()
     }
   std::cout << "face evaluations: " << n_undamaged << " undamaged, "
             << n_damaged
-            << " damaged; evaluations with a crossing: " << n_crossing
-            << std::endl;
+            << " damaged; evaluations with a crossing: " << n_crossing;
+  if (hold)
+    std::cout << "; pairs released: " << n_released;
+  std::cout << std::endl;
   check(same,
         "blocks and face by face: the same forces, states, failures and "
         "energies to the bit, in all 10 evaluations");
   check(n_undamaged > 0 && n_damaged > 0 && n_crossing > 0 && n_short > 0 &&
-          blocks.count_turned_over() > 0,
+          blocks.count_turned_over() > 0 && (!hold || n_released > 0),
         "the faces were undamaged, damaged, crossing, short and turned over");
+}
+
+int
+main()
+{
+  dealii::ParameterHandler prm;
+  CohesiveLaws::declare_parameters(prm);
+  const CohesiveLaws laws(prm);
+  run(laws, false);
+  run(laws, true);
   return pbx_tests::exit_code();
 }

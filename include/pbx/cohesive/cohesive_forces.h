@@ -99,9 +99,11 @@ namespace pbx
        *
        * The faces go in blocks: the forces of a block's faces are first
        * computed side by side (SIMD) as if both pairs of each were on the
-       * elastic branch of the law, and are added from there for the faces
-       * whose pairs are; every other face is evaluated on its own, with
-       * softening, failure, crossings and turn-over. Both give the same
+       * elastic branch of the law or failed and held in compression
+       * (without a crossing of Delta_n = 0 or an excess traction left), and
+       * are added from there for the faces whose pairs are; every other
+       * face is evaluated on its own, with softening, failure, crossings,
+       * releases and turn-over. Both give the same
        * numbers to the bit; @p one_by_one evaluates every face on its own
        * (for tests).
        */
