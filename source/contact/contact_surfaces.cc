@@ -843,6 +843,8 @@ namespace pbx
           // a band of small failed cells the closest segment is often one
           // the slave is in front of, while it is inside another cell.)
           double least_depth = std::numeric_limits<double>::max();
+          std::vector<unsigned int> &inside = inside_cells;
+          inside.clear();
           for (unsigned int j = 0; j < n_candidates; ++j)
             {
               if (distance[j] == std::numeric_limits<double>::max())
@@ -861,6 +863,7 @@ namespace pbx
               // (false for a segment without a cell: its apex is NaN)
               if (!(c1 > 0. && c2 > 0. && c3 > 0.))
                 continue;
+              inside.push_back(j);
               const double depth =
                 c1 / std::sqrt((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1));
               if (depth < least_depth)
@@ -870,61 +873,72 @@ namespace pbx
                 }
             }
           sl.master = invalid;
+          // The slave against candidate j: the parameter of its projection
+          // and its gap, by the same operations as above, and if it is in
+          // contact (behind the segment, within its ends and the margin) and
+          // approaches, its constraint.
+          const auto hold_against = [&](const unsigned int j) {
+            const unsigned int k  = segment[j];
+            const double      *mb = &ends[4 * k];
+            const double       x1 = mb[0] + shift[j];
+            const double       y1 = mb[1];
+            const double       ex = mb[2] + shift[j] - x1;
+            const double       ey = mb[3] - y1;
+            const double       l2 = ex * ex + ey * ey;
+            const double       rx = xs - x1, ry = ys - y1;
+            const double       xi_ = (rx * ex + ry * ey) / l2;
+            const double       gap = (rx * ey - ry * ex) / std::sqrt(l2);
+            if (xi_ < -xi_tolerance || xi_ > 1 + xi_tolerance || gap >= 0. ||
+                gap < -margin)
+              return;
+            // The same gap at the start of the step.
+            const Segment &m   = segments[k];
+            const double   xi  = std::min(1., std::max(0., xi_));
+            const double   o1x = x1 - dt * v[m.dofs[0]];
+            const double   o1y = y1 - dt * v[m.dofs[1]];
+            const double   oex = ex - dt * (v[m.dofs[2]] - v[m.dofs[0]]);
+            const double   oey = ey - dt * (v[m.dofs[3]] - v[m.dofs[1]]);
+            const double   orx = xs - dt * v[sl.dofs[0]] - o1x;
+            const double   ory = ys - dt * v[sl.dofs[1]] - o1y;
+            const double   gap_old =
+              (orx * oey - ory * oex) / std::sqrt(oex * oex + oey * oey);
+            const double held = std::min(0., gap_old);
+            if (gap >= held)
+              return;
+
+            Row<3>      &c      = slave_rows.emplace_back();
+            Record      &record = slave_records.emplace_back();
+            const double l      = std::sqrt(ex * ex + ey * ey);
+            // the outward normal of the segment: n = (t_y, -t_x)
+            c.nx                          = ey / l;
+            c.ny                          = -(ex / l);
+            const unsigned int dofs[3][2] = {{sl.dofs[0], sl.dofs[1]},
+                                             {m.dofs[0], m.dofs[1]},
+                                             {m.dofs[2], m.dofs[3]}};
+            c.w[0]                        = 1.;
+            c.w[1]                        = -(1 - xi);
+            c.w[2]                        = -xi;
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int d = 0; d < 2; ++d)
+                c.node[i][d] = touched_slot[dofs[i][d]];
+            record.gap      = gap;
+            record.type     = Cohesive::interface_type(sl.phase, m.phase);
+            c.mu            = laws.friction_coefficient(record.type);
+            record.phase[0] = sl.phase;
+            record.phase[1] = m.phase;
+            finish_constraint(c, record, state, held);
+            ++n_closed_slaves;
+            sl.master = k;
+          };
           if (closest == invalid)
             continue;
-          // The closest one's geometry again, by the same operations.
-          const unsigned int best = segment[closest];
-          const double      *mb   = &ends[4 * best];
-          const double       bx1  = mb[0] + shift[closest];
-          const double       by1  = mb[1];
-          const double       bex  = mb[2] + shift[closest] - bx1;
-          const double       bey  = mb[3] - by1;
-          const double       bl2  = bex * bex + bey * bey;
-          const double       brx = xs - bx1, bry = ys - by1;
-          const double       best_xi = (brx * bex + bry * bey) / bl2;
-          const double best_gap      = (brx * bey - bry * bex) / std::sqrt(bl2);
-          if (best_xi < -xi_tolerance || best_xi > 1 + xi_tolerance ||
-              best_gap >= 0. || best_gap < -margin)
-            continue;
-
-          // The same gap at the start of the step.
-          const Segment &m   = segments[best];
-          const double   xi  = std::min(1., std::max(0., best_xi));
-          const double   o1x = bx1 - dt * v[m.dofs[0]];
-          const double   o1y = by1 - dt * v[m.dofs[1]];
-          const double   oex = bex - dt * (v[m.dofs[2]] - v[m.dofs[0]]);
-          const double   oey = bey - dt * (v[m.dofs[3]] - v[m.dofs[1]]);
-          const double   orx = xs - dt * v[sl.dofs[0]] - o1x;
-          const double   ory = ys - dt * v[sl.dofs[1]] - o1y;
-          const double   gap_old =
-            (orx * oey - ory * oex) / std::sqrt(oex * oex + oey * oey);
-          const double held = std::min(0., gap_old);
-          if (best_gap >= held)
-            continue;
-
-          Row<3>      &c      = slave_rows.emplace_back();
-          Record      &record = slave_records.emplace_back();
-          const double l      = std::sqrt(bex * bex + bey * bey);
-          // the outward normal of the segment: n = (t_y, -t_x)
-          c.nx                          = bey / l;
-          c.ny                          = -(bex / l);
-          const unsigned int dofs[3][2] = {{sl.dofs[0], sl.dofs[1]},
-                                           {m.dofs[0], m.dofs[1]},
-                                           {m.dofs[2], m.dofs[3]}};
-          c.w[0]                        = 1.;
-          c.w[1]                        = -(1 - xi);
-          c.w[2]                        = -xi;
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int k = 0; k < 2; ++k)
-              c.node[i][k] = touched_slot[dofs[i][k]];
-          record.gap      = best_gap;
-          record.type     = Cohesive::interface_type(sl.phase, m.phase);
-          c.mu            = laws.friction_coefficient(record.type);
-          record.phase[0] = sl.phase;
-          record.phase[1] = m.phase;
-          sl.master       = best;
-          finish_constraint(c, record, state, held);
-          ++n_closed_slaves;
+          hold_against(closest);
+          // A slave inside the cells of several facing segments (where
+          // cracks meet) is held against each: judged against one of them
+          // only, it passed into the cell of the other unseen.
+          for (const unsigned int j : inside)
+            if (j != closest)
+              hold_against(j);
         }
     }
 

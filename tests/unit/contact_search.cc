@@ -14,7 +14,8 @@
 // releases its pairs to node-to-segment contact, and a held penetration is
 // measured along the normal of the step, so that a face that turns does not
 // push it out. A slave inside the cell of a failed side is held against
-// that side, also where it lies just above another, closer side.
+// that side, also where it lies just above another, closer side; inside the
+// cells of two sides, against both.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -221,6 +222,78 @@ main(int argc, char **argv)
           "the closer side it is above");
     check(std::abs(step.u[3] + 0.1 * h - delta) < 1e-9 * delta,
           "its approach stopped");
+  }
+
+  {
+    // A slave inside the cells of two facing sides at once (where cracks
+    // meet) is held against both: a released node a+ of face 0 at
+    // (1.35 h, -0.1 h), 0.1 h inside the lower cell of face 1 (below its
+    // side y = 0) and 0.05 h inside the lower cell of face 2, turned by a
+    // right angle so that its side is x = 1.3 h (from (1.3 h, 0.4 h) to
+    // (1.3 h, -0.6 h), facing -x, apex (1.8 h, -0.1 h)), moving by delta in
+    // x and -delta in y in the step. Its own side faces (1, -1)/sqrt(2)
+    // (b+ at (1.85 h, 0.4 h)), towards both; no friction, every other node
+    // held. Judged against the least deep side only, the node went on
+    // into the other cell.
+    Strip strip(3, h, pbx::Cohesive::grain, 0, false);
+    strip.view.side_length = 100 * h;
+    std::vector<unsigned int> cell_dofs =
+      {0, 1, 4, 5, 24, 25, 8, 9, 12, 13, 26, 27, 16, 17, 20, 21, 28, 29};
+    std::vector<double> cell_vertices = {0,
+                                         0,
+                                         h,
+                                         0,
+                                         0.5 * h,
+                                         -0.5 * h,
+                                         h,
+                                         0,
+                                         2 * h,
+                                         0,
+                                         1.5 * h,
+                                         -0.5 * h,
+                                         2 * h,
+                                         0,
+                                         3 * h,
+                                         0,
+                                         2.5 * h,
+                                         -0.5 * h};
+    strip.view.n_cells                = 3;
+    strip.view.cell_dofs              = cell_dofs.data();
+    strip.view.cell_vertices          = cell_vertices.data();
+    ContactSurfaces contact(laws_with(0.), strip.view);
+    for (unsigned int face = 0; face < 3; ++face)
+      for (unsigned int pair = 0; pair < 2; ++pair)
+        contact.register_failed_pair(face, pair);
+    OneCorrection step(30, m, dt);
+    for (unsigned int i = 0; i < 30; ++i)
+      step.inverse_mass[i] = i == 2 || i == 3 ? 1 / m : 0.;
+    // face 2's lower cell turned: a- (2 h, 0) to (1.3 h, -0.6 h), b- (3 h,
+    // 0) to (1.3 h, 0.4 h), the apex (2.5 h, -0.5 h) to (1.8 h, -0.1 h)
+    step.u[16]         = -0.7 * h;
+    step.u[17]         = -0.6 * h;
+    step.u[20]         = -1.7 * h;
+    step.u[21]         = 0.4 * h;
+    step.u[28]         = -0.7 * h;
+    step.u[29]         = 0.4 * h;
+    const double delta = 1e-3 * h;
+    step.u[2]          = 1.35 * h;
+    step.u[3]          = -0.1 * h;
+    step.u[6]          = 0.85 * h; // b+ to (1.85 h, 0.4 h)
+    step.u[7]          = 0.4 * h;
+    step.v[2]          = delta / dt;
+    step.v[3]          = -delta / dt;
+    step.correct(contact);
+    const double moved_x = (step.u[2] - (1.35 * h - delta)) / delta;
+    const double moved_y = (-0.1 * h + delta - step.u[3]) / delta;
+    // (round-off of the converged sweeps printed as 0)
+    const auto shown = [](const double x) {
+      return std::abs(x) < 1e-9 ? 0. : rounded(x, 9);
+    };
+    std::cout << "a+ of face 0 inside two cells: moved by " << shown(moved_x)
+              << " x the approach into face 2's cell, " << shown(moved_y)
+              << " x the approach into face 1's\n";
+    check(std::abs(moved_x) < 1e-9 && std::abs(moved_y) < 1e-9,
+          "inside two cells, its approach into both stopped");
   }
 
   {

@@ -165,10 +165,11 @@ namespace pbx
      *   normal to hold the pair along); all for good. A slave s inside
      *   the cell of a segment facing its own side (the triangle of the
      *   segment and the cell's third node) is judged against that segment
-     *   (the least deep of several); otherwise against the closest segment
-     *   facing its own side (not containing s), with
-     *   xi = (x_s - x_1).e/|e|^2 in [0, 1] and g = (x_s - x_1).n, and at
-     *   most search_margin h behind it; the gap gradient is
+     *   (the least deep of several, and against each of the others too:
+     *   where cracks meet a node can enter two cells at once); otherwise
+     *   against the closest segment facing its own side (not containing
+     *   s), with xi = (x_s - x_1).e/|e|^2 in [0, 1] and g = (x_s - x_1).n,
+     *   and at most search_margin h behind it; the gap gradient is
      *   (n, -(1-xi) n, -xi n) on (s, 1, 2).
      *
      * <h3>Corrector</h3>
@@ -660,7 +661,9 @@ namespace pbx
       std::vector<unsigned int> cell_of_dof;
       /** Distance of each candidate of a slave, the scratch of
        * collect_slave_constraints(). */
-      std::vector<double>                            candidate_distance;
+      std::vector<double> candidate_distance;
+      /** The candidates whose cells contain the slave, the same scratch. */
+      std::vector<unsigned int>                      inside_cells;
       std::unordered_map<unsigned int, unsigned int> slave_of_dof; // x dof
       /** The slaves that can be in contact (owned, without a node pair or
        * with a released one), in their order; remade when a slave is added
