@@ -885,9 +885,10 @@ namespace pbx
             const double       ex = mb[2] + shift[j] - x1;
             const double       ey = mb[3] - y1;
             const double       l2 = ex * ex + ey * ey;
+            const double       l  = std::sqrt(l2);
             const double       rx = xs - x1, ry = ys - y1;
             const double       xi_ = (rx * ex + ry * ey) / l2;
-            const double       gap = (rx * ey - ry * ex) / std::sqrt(l2);
+            const double       gap = (rx * ey - ry * ex) / l;
             if (xi_ < -xi_tolerance || xi_ > 1 + xi_tolerance || gap >= 0. ||
                 gap < -margin)
               return;
@@ -906,9 +907,8 @@ namespace pbx
             if (gap >= held)
               return;
 
-            Row<3>      &c      = slave_rows.emplace_back();
-            Record      &record = slave_records.emplace_back();
-            const double l      = std::sqrt(ex * ex + ey * ey);
+            Row<3> &c      = slave_rows.emplace_back();
+            Record &record = slave_records.emplace_back();
             // the outward normal of the segment: n = (t_y, -t_x)
             c.nx                          = ey / l;
             c.ny                          = -(ex / l);

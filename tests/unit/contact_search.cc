@@ -47,6 +47,26 @@ namespace
         return k;
     return ContactSurfaces::invalid;
   }
+
+  /** Hand every pair of the first @p n faces over to @p contact. */
+  void
+  register_all(ContactSurfaces &contact, const unsigned int n)
+  {
+    for (unsigned int face = 0; face < n; ++face)
+      for (unsigned int pair = 0; pair < 2; ++pair)
+        contact.register_failed_pair(face, pair);
+  }
+
+  /** Hold every dof of @p step (zero inverse mass) but those of node a+ of
+   * face 0 (dofs 2 and 3), of mass @p m. */
+  void
+  free_only_a_plus(OneCorrection     &step,
+                   const unsigned int n_dofs,
+                   const double       m)
+  {
+    for (unsigned int i = 0; i < n_dofs; ++i)
+      step.inverse_mass[i] = i == 2 || i == 3 ? 1 / m : 0.;
+  }
 } // namespace
 
 int
@@ -134,8 +154,7 @@ main(int argc, char **argv)
     const StepState state = step_state(u, v, f, inverse_mass, dt);
     contact.correct(state, scratch);
     check(contact.statistics().segments == 0, "no free sides before failure");
-    contact.register_failed_pair(0, 0);
-    contact.register_failed_pair(0, 1);
+    register_all(contact, 1);
     // Stand the upper side of the face up at x = h/1000, facing +x, across
     // the free edge, at rest.
     u[2] = 1e-3 * h;
@@ -190,12 +209,9 @@ main(int argc, char **argv)
     strip.view.cell_dofs     = cell_dofs.data();
     strip.view.cell_vertices = cell_vertices.data();
     ContactSurfaces contact(laws_with(mu), strip.view);
-    for (unsigned int face = 0; face < 3; ++face)
-      for (unsigned int pair = 0; pair < 2; ++pair)
-        contact.register_failed_pair(face, pair);
+    register_all(contact, 3);
     OneCorrection step(28, m, dt);
-    for (unsigned int i = 0; i < 28; ++i)
-      step.inverse_mass[i] = i == 2 || i == 3 ? 1 / m : 0.;
+    free_only_a_plus(step, 28, m);
     step.u[16]         = -h; // a- of face 2 to (h, -0.15 h)
     step.u[17]         = -0.15 * h;
     step.u[20]         = -1.6 * h; // b- of face 2 to (1.4 h, -0.15 h)
@@ -261,12 +277,9 @@ main(int argc, char **argv)
     strip.view.cell_dofs              = cell_dofs.data();
     strip.view.cell_vertices          = cell_vertices.data();
     ContactSurfaces contact(laws_with(0.), strip.view);
-    for (unsigned int face = 0; face < 3; ++face)
-      for (unsigned int pair = 0; pair < 2; ++pair)
-        contact.register_failed_pair(face, pair);
+    register_all(contact, 3);
     OneCorrection step(30, m, dt);
-    for (unsigned int i = 0; i < 30; ++i)
-      step.inverse_mass[i] = i == 2 || i == 3 ? 1 / m : 0.;
+    free_only_a_plus(step, 30, m);
     // face 2's lower cell turned: a- (2 h, 0) to (1.3 h, -0.6 h), b- (3 h,
     // 0) to (1.3 h, 0.4 h), the apex (2.5 h, -0.5 h) to (1.8 h, -0.1 h)
     step.u[16]         = -0.7 * h;
@@ -306,8 +319,7 @@ main(int argc, char **argv)
     const auto closed_pairs_at = [&](const double theta, bool &released) {
       const Strip     strip(1, h, pbx::Cohesive::grain);
       ContactSurfaces contact(laws, strip.view);
-      contact.register_failed_pair(0, 0);
-      contact.register_failed_pair(0, 1);
+      register_all(contact, 1);
       OneCorrection step(8, m, dt);
       const double  t = theta * M_PI / 180, delta = 1e-3 * h;
       // b+ = (h, -delta), a+ = b+ - h (cos t, -sin t)
@@ -341,8 +353,7 @@ main(int argc, char **argv)
     // push it out (that would be energy from nothing).
     const Strip     strip(1, h, pbx::Cohesive::grain);
     ContactSurfaces contact(laws, strip.view);
-    contact.register_failed_pair(0, 0);
-    contact.register_failed_pair(0, 1);
+    register_all(contact, 1);
     OneCorrection step(8, m, dt);
     auto         &u = step.u, &v = step.v;
     const double  alpha = 10 * M_PI / 180, delta = 1e-3 * h;
