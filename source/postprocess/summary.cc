@@ -11,6 +11,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <iostream>
 #include <sstream>
 #include <sys/resource.h>
@@ -36,6 +37,32 @@ namespace pbx
         std::ostringstream s;
         s << "overlap_at_peak: " << curve.peak.overlap() << "\n"
           << "largest_overlap: " << largest << "\n";
+        return s.str();
+      }
+
+      /** What the step's parts cost on the least and the most loaded
+       * process (ms per step): their difference is the load imbalance,
+       * which the more loaded process makes the others wait for inside
+       * communication. */
+      std::string
+      balance_lines(const Solver::TimeStepping::Statistics &stats,
+                    const unsigned int                      n_steps,
+                    const MPI_Comm                          comm)
+      {
+        const std::array<std::pair<const char *, double>, 4> parts = {
+          {{"cell_loop", stats.cell_seconds},
+           {"face_loop", stats.face_seconds},
+           {"contact", stats.contact_seconds},
+           {"communication", stats.communication_seconds}}};
+        std::ostringstream s;
+        for (const auto &[name, seconds] : parts)
+          {
+            const double ms = 1e3 * seconds / n_steps;
+            s << name << "_ms_per_step_smallest_process: "
+              << dealii::Utilities::MPI::min(ms, comm) << "\n"
+              << name << "_ms_per_step_largest_process: "
+              << dealii::Utilities::MPI::max(ms, comm) << "\n";
+          }
         return s.str();
       }
 
@@ -101,6 +128,7 @@ namespace pbx
           const auto        &mesh     = simulation.flat_mesh();
           const unsigned int n_steps  = std::max(1u, simulation.step_number());
 
+          const std::string  balance = balance_lines(stats, n_steps, comm);
           std::ostringstream s;
           s << "peak_stress: " << curve.peak.stress << "\n"
             << "strain_at_peak: " << curve.peak.strain << "\n"
@@ -142,7 +170,7 @@ namespace pbx
             << "\n"
             << "contact_ms_per_step: " << 1e3 * stats.contact_seconds / n_steps
             << "\n"
-            << "memory_mb: " << memory_total << "\n"
+            << balance << "memory_mb: " << memory_total << "\n"
             << "memory_mb_largest_process: " << memory_largest << "\n"
             << "set_up_memory_mb_largest_process: " << set_up_largest << "\n"
             << "set_up_memory_mb_smallest_process: " << set_up_smallest << "\n";

@@ -192,10 +192,14 @@ namespace pbx
          omega2,
          model.cohesive_forces->stiffest_moment().second}};
       std::array<double, 3> global;
+      const auto            reduction_start = std::chrono::steady_clock::now();
       dealii::Utilities::MPI::max(dealii::ArrayView<const double>(local.data(),
                                                                   3),
                                   comm,
                                   dealii::ArrayView<double>(global.data(), 3));
+      const auto reduction_end = std::chrono::steady_clock::now();
+      stats.communication_seconds +=
+        std::chrono::duration<double>(reduction_end - reduction_start).count();
       const int flags = static_cast<int>(global[0]);
       contact_active  = flags & 2;
       bulk_omega2     = global[1];
@@ -215,7 +219,8 @@ namespace pbx
 
       const auto cells_done = std::chrono::steady_clock::now();
       stats.cell_seconds +=
-        std::chrono::duration<double>(cells_done - start).count();
+        std::chrono::duration<double>(cells_done - start).count() -
+        std::chrono::duration<double>(reduction_end - reduction_start).count();
 
       // Cohesive faces (Cohesive::CohesiveForces); the pairs that failed
       // are handed over to contact.
@@ -230,10 +235,14 @@ namespace pbx
       ledger.contact_loss += faces.released + faces.crossing_loss;
       if (with_energy)
         ledger.cohesive_recoverable = faces.recoverable;
-      stats.face_seconds += std::chrono::duration<double>(
-                              std::chrono::steady_clock::now() - cells_done)
-                              .count();
+      const auto faces_done = std::chrono::steady_clock::now();
+      stats.face_seconds +=
+        std::chrono::duration<double>(faces_done - cells_done).count();
       current_f.compress(dealii::VectorOperation::add);
+      stats.communication_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      faces_done)
+          .count();
     }
 
     template void
@@ -290,8 +299,8 @@ namespace pbx
           u[i]                 = u_top;
           v[i]                 = du_top[k] / dt; // the motion of this step
         }
-      double anvil_impulse   = 0;
-      double support_impulse = supports.hold(u,
+      double     anvil_impulse   = 0;
+      double     support_impulse = supports.hold(u,
                                              v,
                                              f,
                                              dt,
@@ -300,7 +309,12 @@ namespace pbx
                                              ledger.contact_loss,
                                              anvil_impulse,
                                              reach);
+      const auto exchange_start  = std::chrono::steady_clock::now();
       current_u.update_ghost_values();
+      stats.communication_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      exchange_start)
+          .count();
 
       // Contact: correct the predicted motion by impulses so that failed
       // faces and free surfaces do not interpenetrate (doc/contact.md).

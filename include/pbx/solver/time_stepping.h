@@ -194,11 +194,14 @@ namespace pbx
       /** Wall time and work of the steps so far. */
       struct Statistics
       {
-        double        step_seconds    = 0; //!< all of the steps (s)
-        double        cell_seconds    = 0; //!< their cell loops (s)
-        double        face_seconds    = 0; //!< their face loops (s)
-        double        contact_seconds = 0; //!< their contact (s)
-        unsigned long contact_sweeps  = 0; //!< Jacobi sweeps of contact
+        double step_seconds    = 0; //!< all of the steps (s)
+        double cell_seconds    = 0; //!< their cell loops (s)
+        double face_seconds    = 0; //!< their face loops (s)
+        double contact_seconds = 0; //!< their contact (s)
+        /** Their exchanges of ghost values and force sums and the step's
+         * reduction (s): on the less loaded process, mostly waiting. */
+        double        communication_seconds = 0;
+        unsigned long contact_sweeps        = 0; //!< Jacobi sweeps of contact
         /** Largest penetration left by contact on this process (m). */
         double max_penetration = 0;
         /** The stiffest face moment of the run, against the penalty
