@@ -55,7 +55,8 @@ namespace pbx
       std::ostringstream s;
       s << "Geometry: Side length / Element size = " << ratio
         << " must be an integer of at least 2 (the mesh has n x n squares); "
-        << "for example Element size = " << side_length / std::round(ratio);
+        << "for example Element size = "
+        << side_length / std::max(2., std::round(ratio));
       AssertThrow(std::abs(ratio - std::round(ratio)) < 1e-6 * ratio &&
                     std::round(ratio) >= 2,
                   dealii::ExcMessage(s.str()));

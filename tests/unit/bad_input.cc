@@ -1,6 +1,7 @@
 // Bad input stops before anything is computed, with a message that names
 // the entry: an unknown entry (a misspelt name), a negative element size, an
-// unknown bulk law, a time step above the stable bound (refused with the
+// element size above half the side (with a size that would do), an unknown
+// bulk law, a time step above the stable bound (refused with the
 // bound), a phase's law refusing its moduli (the phase named), an initial
 // temperature at the binder's WLF limit, an output folder that is a file or
 // lies inside one, and a step so small that the run would take days
@@ -58,6 +59,9 @@ main(int argc, char **argv)
     {"negative element size",
      "subsection Geometry\n set Element size = -30e-6\nend\n",
      {"Element size", "-30e-6"}},
+    {"an element size above half the side length",
+     "subsection Geometry\n set Element size = 1e-2\nend\n",
+     {"Side length / Element size = 0.3", "for example Element size = 0.0015"}},
     {"unknown bulk law",
      "subsection Grain\n set Bulk law = linear elastic\nend\n",
      {"Bulk law", "linear elastic"}},
