@@ -39,14 +39,20 @@ namespace
 int
 main(int argc, char **argv)
 {
+#if defined(OPEN_MPI)
   // Open MPI between the processes of one node: messages up to 32 kB are
   // copied through shared memory (eager) instead of going by a single copy
   // between the processes (a process_vm_readv system call each); the ghost
   // exchanges of the default scene on two processes are 16-32 kB, and the
   // contact sweeps make two per sweep (doc/cluster.md: the step 1.87-1.90
-  // -> 1.69-1.71 ms). A value set in the environment is kept; other MPI
-  // libraries ignore the variable.
+  // -> 1.69-1.71 ms). A value set in the environment is kept. Open MPI 5
+  // names the component sm.
+#  if defined(OMPI_MAJOR_VERSION) && OMPI_MAJOR_VERSION >= 5
+  setenv("OMPI_MCA_btl_sm_eager_limit", "32768", 0);
+#  else
   setenv("OMPI_MCA_btl_vader_eager_limit", "32768", 0);
+#  endif
+#endif
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool                               root =
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
