@@ -43,7 +43,7 @@ namespace pbx
       /** What the step's parts cost on the least and the most loaded
        * process (ms per step): their difference is the load imbalance,
        * which the more loaded process makes the others wait for inside
-       * communication. */
+       * communication. Nothing on one process. */
       std::string
       balance_lines(const Solver::TimeStepping::Statistics &stats,
                     const unsigned int                      n_steps,
@@ -55,6 +55,8 @@ namespace pbx
            {"contact", stats.contact_seconds},
            {"communication", stats.communication_seconds}}};
         std::ostringstream s;
+        if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
+          return s.str();
         for (const auto &[name, seconds] : parts)
           {
             const double ms = 1e3 * seconds / n_steps;

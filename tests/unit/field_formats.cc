@@ -1,10 +1,14 @@
 // The field output formats on 1 and 2 processes: Output/Format = vtu writes
 // a .vtu per process, a .pvtu record and solution.pvd; hdf5 writes one
 // solution_NNNN.h5 for all processes (an HDF5 file) and solution.xdmf,
-// which names those files, the triangles and the fields.
+// which names those files, the triangles and the fields. summary.txt has
+// the cost of each part of the step on the least and the most loaded
+// process on more than one process only.
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "../simulation_helper.h"
@@ -47,6 +51,28 @@ main(int argc, char **argv)
       };
       if (format == "vtu")
         {
+          // key: value lines of summary.txt
+          std::istringstream summary(
+            pbx_tests::text_of(folder + "/summary.txt"));
+          std::map<std::string, double> value;
+          for (std::string line; std::getline(summary, line);)
+            if (const auto colon = line.find(": "); colon != std::string::npos)
+              value[line.substr(0, colon)] =
+                std::atof(line.c_str() + colon + 2);
+          bool balance = true;
+          for (const std::string part :
+               {"cell_loop", "face_loop", "contact", "communication"})
+            {
+              const std::string key = part + "_ms_per_step_";
+              const bool        has = value.count(key + "smallest_process") &&
+                               value.count(key + "largest_process");
+              balance = balance && (ranks > 1 ? has : !has) &&
+                        (!has || value[key + "smallest_process"] <=
+                                   value[key + "largest_process"]);
+            }
+          check(balance,
+                "summary.txt: each part's cost on the least and the most "
+                "loaded process, on more than one process only");
           bool pieces = true;
           for (unsigned int r = 0; r < ranks; ++r)
             pieces =
