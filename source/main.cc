@@ -43,9 +43,10 @@ main(int argc, char **argv)
   // Open MPI between the processes of one node: messages up to 32 kB are
   // copied through shared memory (eager) instead of going by a single copy
   // between the processes (a process_vm_readv system call each); the ghost
-  // exchanges of the default scene on two processes are 16-32 kB, and the
-  // contact sweeps make two per sweep (doc/cluster.md: the step 1.87-1.90
-  // -> 1.69-1.71 ms). A value set in the environment is kept. Open MPI 5
+  // exchanges of the default scene on two processes are above 16 kB and
+  // within 32 kB (a limit of 16 kB changed nothing), and the contact
+  // sweeps make two per sweep (doc/cluster.md: the step 1.87-1.90 ->
+  // 1.69-1.71 ms). A value set in the environment is kept. Open MPI 5
   // names the component sm.
 #  if defined(OMPI_MAJOR_VERSION) && OMPI_MAJOR_VERSION >= 5
   setenv("OMPI_MCA_btl_sm_eager_limit", "32768", 0);
