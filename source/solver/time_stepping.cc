@@ -197,9 +197,11 @@ namespace pbx
                                                                   3),
                                   comm,
                                   dealii::ArrayView<double>(global.data(), 3));
-      const auto reduction_end = std::chrono::steady_clock::now();
-      stats.communication_seconds +=
-        std::chrono::duration<double>(reduction_end - reduction_start).count();
+      const double reduction_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      reduction_start)
+          .count();
+      stats.communication_seconds += reduction_seconds;
       const int flags = static_cast<int>(global[0]);
       contact_active  = flags & 2;
       bulk_omega2     = global[1];
@@ -220,7 +222,7 @@ namespace pbx
       const auto cells_done = std::chrono::steady_clock::now();
       stats.cell_seconds +=
         std::chrono::duration<double>(cells_done - start).count() -
-        std::chrono::duration<double>(reduction_end - reduction_start).count();
+        reduction_seconds;
 
       // Cohesive faces (Cohesive::CohesiveForces); the pairs that failed
       // are handed over to contact.
