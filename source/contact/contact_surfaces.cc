@@ -757,7 +757,20 @@ namespace pbx
           // in a run, with most pairs released, the loads of each list (29
           // entries on average, 6 cache lines) and of the slave's position
           // were where the loop waited: all of them are prefetched four
-          // slaves ahead.
+          // slaves ahead, and the slave's entry and the ends of its lists
+          // four times as far ahead, so that the first prefetch finds them.
+          if (i + 4 * slave_prefetch_distance < n_live)
+            {
+              const unsigned int far =
+                live_slaves[i + 4 * slave_prefetch_distance];
+              const char *list =
+                reinterpret_cast<const char *>(&candidates[far]);
+              const char *slave = reinterpret_cast<const char *>(&slaves[far]);
+              __builtin_prefetch(list);
+              __builtin_prefetch(list + sizeof(Candidates) - 1);
+              __builtin_prefetch(slave);
+              __builtin_prefetch(slave + sizeof(Slave) - 1);
+            }
           if (i + slave_prefetch_distance < n_live)
             {
               const unsigned int ahead =
@@ -797,24 +810,36 @@ namespace pbx
           // every segment the slave is behind, keeps a node near a corner or
           // a crack junction from being caught by a segment whose line it
           // crossed far from the material.
-          // Two passes: the distances to all candidates first, in SIMD
-          // lanes (the same operations as one at a time), then the first
-          // closest.
+          // Two passes: first, in SIMD lanes (the same operations as one at
+          // a time), the distance to every candidate and whether the slave
+          // is inside the candidate's cell; then, one at a time, the first
+          // closest and the cells the slave is in. (As one scalar loop, the
+          // branches of the cell test were mispredicted on every few
+          // candidates, and that was a third of this loop late in a run.)
           const Candidates   &list         = candidates[s];
           const unsigned int  n_candidates = list.size();
           const unsigned int *segment      = list.segment.data();
           const double       *shift        = list.shift.data();
           if (candidate_distance.size() < n_candidates)
-            candidate_distance.resize(n_candidates);
+            {
+              candidate_distance.resize(n_candidates);
+              candidate_inside.resize(n_candidates);
+            }
           double *const distance = candidate_distance.data();
+          // c1 of the cell test of a candidate whose cell holds the slave,
+          // else 0
+          double *const    inside_c1 = candidate_inside.data();
+          constexpr double none      = std::numeric_limits<double>::max();
 #pragma omp simd
           for (unsigned int j = 0; j < n_candidates; ++j)
             {
-              const std::size_t k  = 4 * std::size_t(segment[j]);
-              const double      x1 = ends[k] + shift[j];
-              const double      y1 = ends[k + 1];
-              const double      ex = ends[k + 2] + shift[j] - x1;
-              const double      ey = ends[k + 3] - y1;
+              const std::size_t k  = std::size_t(segment[j]);
+              const double      x1 = ends[4 * k] + shift[j];
+              const double      y1 = ends[4 * k + 1];
+              const double      x2 = ends[4 * k + 2] + shift[j];
+              const double      y2 = ends[4 * k + 3];
+              const double      ex = x2 - x1;
+              const double      ey = y2 - y1;
               const double      l2 = ex * ex + ey * ey;
               const double      rx = xs - x1, ry = ys - y1;
               const double      xi = (rx * ex + ry * ey) / l2;
@@ -822,50 +847,52 @@ namespace pbx
               const double      dx = rx - xc * ex, dy = ry - xc * ey;
               // distance, and among equally close segments (a shared end)
               // the one the slave projects into; none for a segment not
-              // facing the slave's side
+              // facing the slave's side (nor for a degenerate one: NaN)
               const double d =
                 dx * dx + dy * dy +
                 (xi < -xi_tolerance || xi > 1 + xi_tolerance ? 1e-12 * l2 : 0.);
-              distance[j] = onx * ey - ony * ex >= 0. ?
-                              std::numeric_limits<double>::max() :
-                              d;
+              const double f = onx * ey - ony * ex < 0. && d < none ? d : none;
+              distance[j]    = f;
+              // inside the cell (counter-clockwise x1, x2, x3)? (false for
+              // a segment without a cell: its apex is NaN)
+              const double x3 = apex[2 * k] + shift[j];
+              const double y3 = apex[2 * k + 1];
+              const double c1 = ex * ry - ey * rx;
+              const double c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
+              const double c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
+              inside_c1[j] =
+                f < none && c1 > 0. && c2 > 0. && c3 > 0. ? c1 : 0.;
             }
-          unsigned int closest       = invalid;
-          double       best_distance = std::numeric_limits<double>::max();
+          // The first closest: the least distance in SIMD lanes (exact in
+          // any order; no NaN among them), then its first index.
+          double best_distance = none;
+#pragma omp simd reduction(min : best_distance)
           for (unsigned int j = 0; j < n_candidates; ++j)
-            if (distance[j] < best_distance)
-              {
-                best_distance = distance[j];
-                closest       = j;
-              }
+            best_distance = std::min(best_distance, distance[j]);
+          unsigned int closest = invalid;
+          if (best_distance < none)
+            {
+              closest = 0;
+              while (distance[closest] != best_distance)
+                ++closest;
+            }
           // A slave inside the cell of a facing segment has entered that
           // cell, whichever segment is closest: the least deep of those. (In
           // a band of small failed cells the closest segment is often one
           // the slave is in front of, while it is inside another cell.)
-          double least_depth = std::numeric_limits<double>::max();
           std::vector<unsigned int> &inside = inside_cells;
           inside.clear();
+          double least_depth = none;
           for (unsigned int j = 0; j < n_candidates; ++j)
             {
-              if (distance[j] == std::numeric_limits<double>::max())
-                continue;
-              const std::size_t k  = std::size_t(segment[j]);
-              const double      x1 = ends[4 * k] + shift[j];
-              const double      y1 = ends[4 * k + 1];
-              const double      x2 = ends[4 * k + 2] + shift[j];
-              const double      y2 = ends[4 * k + 3];
-              const double      x3 = apex[2 * k] + shift[j];
-              const double      y3 = apex[2 * k + 1];
-              // the cell is counter-clockwise (x1, x2, x3)
-              const double c1 = (x2 - x1) * (ys - y1) - (y2 - y1) * (xs - x1);
-              const double c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
-              const double c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
-              // (false for a segment without a cell: its apex is NaN)
-              if (!(c1 > 0. && c2 > 0. && c3 > 0.))
+              if (!(inside_c1[j] > 0.))
                 continue;
               inside.push_back(j);
-              const double depth =
-                c1 / std::sqrt((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1));
+              const std::size_t k = 4 * std::size_t(segment[j]);
+              // (the segment as in the first pass)
+              const double ex = (ends[k + 2] + shift[j]) - (ends[k] + shift[j]);
+              const double ey = ends[k + 3] - ends[k + 1];
+              const double depth = inside_c1[j] / std::sqrt(ex * ex + ey * ey);
               if (depth < least_depth)
                 {
                   least_depth = depth;

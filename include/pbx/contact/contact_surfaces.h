@@ -662,6 +662,9 @@ namespace pbx
       /** Distance of each candidate of a slave, the scratch of
        * collect_slave_constraints(). */
       std::vector<double> candidate_distance;
+      /** c1 of the cell test of each candidate whose cell contains the
+       * slave, else 0; the same scratch. */
+      std::vector<double> candidate_inside;
       /** The candidates whose cells contain the slave, the same scratch. */
       std::vector<unsigned int>                      inside_cells;
       std::unordered_map<unsigned int, unsigned int> slave_of_dof; // x dof
