@@ -85,6 +85,10 @@ namespace pbx
        * loop asks the cache for. */
       constexpr unsigned int slave_prefetch_distance = 4;
 
+      /** Candidates tested together in the node-to-segment loop: 8 doubles,
+       * one AVX-512 vector or two of AVX2. */
+      constexpr unsigned int candidate_lanes = 8;
+
       /** Box of the current segment, shifted by @p dx and inflated by @p r. */
       Box
       segment_box(const double x1,
@@ -820,49 +824,69 @@ namespace pbx
           const unsigned int  n_candidates = list.size();
           const unsigned int *segment      = list.segment.data();
           const double       *shift        = list.shift.data();
-          if (candidate_distance.size() < n_candidates)
+          // The scratch has room for whole vectors.
+          const unsigned int n_padded = (n_candidates + candidate_lanes - 1) /
+                                        candidate_lanes * candidate_lanes;
+          if (candidate_distance.size() < n_padded)
             {
-              candidate_distance.resize(n_candidates);
-              candidate_inside.resize(n_candidates);
+              candidate_distance.resize(n_padded);
+              candidate_inside.resize(n_padded);
             }
           double *const distance = candidate_distance.data();
           // c1 of the cell test of a candidate whose cell holds the slave,
           // else 0
           double *const    inside_c1 = candidate_inside.data();
           constexpr double none      = std::numeric_limits<double>::max();
+          // Candidate j, its results written at position out.
+          const auto test = [&](const unsigned int j, const unsigned int out)
+            __attribute__((always_inline))
+          {
+            const std::size_t k  = std::size_t(segment[j]);
+            const double      x1 = ends[4 * k] + shift[j];
+            const double      y1 = ends[4 * k + 1];
+            const double      x2 = ends[4 * k + 2] + shift[j];
+            const double      y2 = ends[4 * k + 3];
+            const double      ex = x2 - x1;
+            const double      ey = y2 - y1;
+            const double      l2 = ex * ex + ey * ey;
+            const double      rx = xs - x1, ry = ys - y1;
+            const double      xi = (rx * ex + ry * ey) / l2;
+            const double      xc = std::min(1., std::max(0., xi));
+            const double      dx = rx - xc * ex, dy = ry - xc * ey;
+            // distance, and among equally close segments (a shared end)
+            // the one the slave projects into; none for a segment not
+            // facing the slave's side (nor for a degenerate one: NaN)
+            const double d =
+              dx * dx + dy * dy +
+              (xi < -xi_tolerance || xi > 1 + xi_tolerance ? 1e-12 * l2 : 0.);
+            const double f = onx * ey - ony * ex < 0. && d < none ? d : none;
+            distance[out]  = f;
+            // inside the cell (counter-clockwise x1, x2, x3)? (false for a
+            // segment without a cell: its apex is NaN)
+            const double x3 = apex[2 * k] + shift[j];
+            const double y3 = apex[2 * k + 1];
+            const double c1 = ex * ry - ey * rx;
+            const double c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
+            const double c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
+            inside_c1[out] =
+              f < none && c1 > 0. && c2 > 0. && c3 > 0. ? c1 : 0.;
+          };
+          // In whole vectors, the last one too (the last candidate repeated
+          // in the lanes past the end, whose results are not read): one at a
+          // time, in a remainder loop, its branches were mispredicted.
+          for (unsigned int b = 0; b < n_candidates; b += candidate_lanes)
+            if (b + candidate_lanes <= n_candidates)
+              {
 #pragma omp simd
-          for (unsigned int j = 0; j < n_candidates; ++j)
-            {
-              const std::size_t k  = std::size_t(segment[j]);
-              const double      x1 = ends[4 * k] + shift[j];
-              const double      y1 = ends[4 * k + 1];
-              const double      x2 = ends[4 * k + 2] + shift[j];
-              const double      y2 = ends[4 * k + 3];
-              const double      ex = x2 - x1;
-              const double      ey = y2 - y1;
-              const double      l2 = ex * ex + ey * ey;
-              const double      rx = xs - x1, ry = ys - y1;
-              const double      xi = (rx * ex + ry * ey) / l2;
-              const double      xc = std::min(1., std::max(0., xi));
-              const double      dx = rx - xc * ex, dy = ry - xc * ey;
-              // distance, and among equally close segments (a shared end)
-              // the one the slave projects into; none for a segment not
-              // facing the slave's side (nor for a degenerate one: NaN)
-              const double d =
-                dx * dx + dy * dy +
-                (xi < -xi_tolerance || xi > 1 + xi_tolerance ? 1e-12 * l2 : 0.);
-              const double f = onx * ey - ony * ex < 0. && d < none ? d : none;
-              distance[j]    = f;
-              // inside the cell (counter-clockwise x1, x2, x3)? (false for
-              // a segment without a cell: its apex is NaN)
-              const double x3 = apex[2 * k] + shift[j];
-              const double y3 = apex[2 * k + 1];
-              const double c1 = ex * ry - ey * rx;
-              const double c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
-              const double c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
-              inside_c1[j] =
-                f < none && c1 > 0. && c2 > 0. && c3 > 0. ? c1 : 0.;
-            }
+                for (unsigned int l = 0; l < candidate_lanes; ++l)
+                  test(b + l, b + l);
+              }
+            else
+              {
+#pragma omp simd
+                for (unsigned int l = 0; l < candidate_lanes; ++l)
+                  test(std::min(b + l, n_candidates - 1), b + l);
+              }
           // The first closest: the least distance in SIMD lanes (exact in
           // any order; no NaN among them), then its first index.
           double best_distance = none;
