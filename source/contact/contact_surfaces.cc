@@ -791,6 +791,10 @@ namespace pbx
                   __builtin_prefetch(next.segment.data() + n - 1);
                 }
               __builtin_prefetch(u + slaves[ahead].dofs[0]);
+              // (the twin's entry tells whether the slave is in contact
+              // through it)
+              if (slaves[ahead].twin < ahead)
+                __builtin_prefetch(&slaves[slaves[ahead].twin].master);
             }
           const unsigned int s  = live_slaves[i];
           Slave             &sl = slaves[s];
