@@ -821,9 +821,9 @@ namespace pbx
           // Two passes: first, in SIMD lanes (the same operations as one at
           // a time), the distance to every candidate and whether the slave
           // is inside the candidate's cell; then, one at a time, the first
-          // closest and the cells the slave is in. (As one scalar loop, the
-          // branches of the cell test were mispredicted on every few
-          // candidates, and that was a third of this loop late in a run.)
+          // closest and the cells the slave is in. (As one scalar loop, a
+          // third of this loop's time late in a run sat just after the
+          // branches of the cell test.)
           const Candidates   &list         = candidates[s];
           const unsigned int  n_candidates = list.size();
           const unsigned int *segment      = list.segment.data();
@@ -877,7 +877,7 @@ namespace pbx
           };
           // In whole vectors, the last one too (the last candidate repeated
           // in the lanes past the end, whose results are not read): one at a
-          // time, in a remainder loop, its branches were mispredicted.
+          // time, in a remainder loop, the time sat after its branches.
           for (unsigned int b = 0; b < n_candidates; b += candidate_lanes)
             if (b + candidate_lanes <= n_candidates)
               {
