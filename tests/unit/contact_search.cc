@@ -14,14 +14,16 @@
 // releases its pairs to node-to-segment contact, and a held penetration is
 // measured along the normal of the step, so that a face that turns does not
 // push it out. A slave inside the cell of a failed side is held against
-// that side, also where it lies just above another, closer side; inside the
-// cells of two sides, against both.
+// that side, also where it lies just above another, closer side, and against
+// that side only where it lies just behind the closer side; inside the cells
+// of two sides, against both.
 
 #include <pbx/contact/contact_surfaces.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <tuple>
 #include <vector>
 
 #include "../tests.h"
@@ -195,49 +197,77 @@ main(int argc, char **argv)
     // A slave inside the cell of a failed side is held against that side
     // even where another facing side is closer: a released node a+ of face
     // 0 at (1.2 h, -0.1 h), inside the lower cell of face 1 (vertices
-    // (h, 0), (2 h, 0), (1.5 h, -0.5 h)), 0.05 h above face 2's lower side,
-    // moved to y = -0.15 h under it, moving down by delta in the step (b+
-    // along, so that its own side still faces down). The other nodes are
-    // held (zero inverse mass).
-    Strip strip(3, h, pbx::Cohesive::grain, 0, false);
-    strip.view.side_length = 100 * h;
-    std::vector<unsigned int> cell_dofs =
-      {0, 1, 4, 5, 24, 25, 8, 9, 12, 13, 26, 27};
-    std::vector<double> cell_vertices =
-      {0, 0, h, 0, 0.5 * h, -0.5 * h, h, 0, 2 * h, 0, 1.5 * h, -0.5 * h};
-    strip.view.n_cells       = 2;
-    strip.view.cell_dofs     = cell_dofs.data();
-    strip.view.cell_vertices = cell_vertices.data();
-    ContactSurfaces contact(laws_with(mu), strip.view);
-    register_all(contact, 3);
-    OneCorrection step(28, m, dt);
-    free_only_a_plus(step, 28, m);
-    step.u[16]         = -h; // a- of face 2 to (h, -0.15 h)
-    step.u[17]         = -0.15 * h;
-    step.u[20]         = -1.6 * h; // b- of face 2 to (1.4 h, -0.15 h)
-    step.u[21]         = -0.15 * h;
-    const double delta = 1e-3 * h;
-    step.u[2]          = 1.2 * h;
-    step.u[3]          = -0.1 * h;
-    step.u[6]          = 1.2 * h; // b+ along, to (2.2 h, -0.1 h)
-    step.u[7]          = -0.1 * h;
-    step.v[3]          = -delta / dt;
-    step.correct(contact);
-    const unsigned int s      = contact.slave_of_face_node(0, 2);
-    const unsigned int master = contact.master_of(s);
+    // (h, 0), (2 h, 0), (1.5 h, -0.5 h)), 0.05 h from face 2's lower side
+    // (which has no cell), moved to y = @p side_y under or over it, moving
+    // down by delta in the step (b+ along, so that its own side still faces
+    // down). The other nodes are held (zero inverse mass). Returns the
+    // slave's master segment (0: face 1's lower side, 1: face 2's, 2:
+    // none), its motion in units of the approach and whether an impulse
+    // reached node a- of face 2 (an end of face 2's lower side that no
+    // other contact involves: a constraint of the slave against that side).
+    const auto inside_one_cell = [&](const double side_y) {
+      Strip strip(3, h, pbx::Cohesive::grain, 0, false);
+      strip.view.side_length = 100 * h;
+      std::vector<unsigned int> cell_dofs =
+        {0, 1, 4, 5, 24, 25, 8, 9, 12, 13, 26, 27};
+      std::vector<double> cell_vertices =
+        {0, 0, h, 0, 0.5 * h, -0.5 * h, h, 0, 2 * h, 0, 1.5 * h, -0.5 * h};
+      strip.view.n_cells       = 2;
+      strip.view.cell_dofs     = cell_dofs.data();
+      strip.view.cell_vertices = cell_vertices.data();
+      ContactSurfaces contact(laws_with(mu), strip.view);
+      register_all(contact, 3);
+      OneCorrection step(28, m, dt);
+      free_only_a_plus(step, 28, m);
+      step.u[16]         = -h; // a- of face 2 to (h, side_y)
+      step.u[17]         = side_y;
+      step.u[20]         = -1.6 * h; // b- of face 2 to (1.4 h, side_y)
+      step.u[21]         = side_y;
+      const double delta = 1e-3 * h;
+      step.u[2]          = 1.2 * h;
+      step.u[3]          = -0.1 * h;
+      step.u[6]          = 1.2 * h; // b+ along, to (2.2 h, -0.1 h)
+      step.u[7]          = -0.1 * h;
+      step.v[3]          = -delta / dt;
+      step.correct(contact);
+      const unsigned int master =
+        contact.master_of(contact.slave_of_face_node(0, 2));
+      return std::make_tuple(
+        master == contact.segment_of_face(1, 0) ? 0 :
+        master == contact.segment_of_face(2, 0) ? 1 :
+                                                  2,
+        (step.u[3] + 0.1 * h) / delta,
+        std::any_of(contact.step_ledger().boundary_impulses.begin(),
+                    contact.step_ledger().boundary_impulses.end(),
+                    [](const auto &entry) {
+                      return entry.first == 16 || entry.first == 17;
+                    }));
+    };
+    const char *names[] = {"its side", "face 2's lower side", "nothing"};
+
+    // face 2's lower side 0.05 h under the slave: the slave is in front of it
+    const auto [master, moved, pushed] = inside_one_cell(-0.15 * h);
     std::cout << "a+ of face 0 inside the lower cell of face 1: held against "
-              << (master == contact.segment_of_face(1, 0) ?
-                    "its side" :
-                  master == contact.segment_of_face(2, 0) ?
-                    "face 2's lower side" :
-                    "nothing")
-              << ", moved by " << rounded((step.u[3] + 0.1 * h) / delta, 9)
+              << names[master] << ", moved by " << rounded(moved, 9)
               << " x the approach\n";
-    check(master == contact.segment_of_face(1, 0),
+    check(master == 0,
           "inside a cell, held against that cell's failed side, not judged by "
           "the closer side it is above");
-    check(std::abs(step.u[3] + 0.1 * h - delta) < 1e-9 * delta,
-          "its approach stopped");
+    check(std::abs(moved - 1) < 1e-9, "its approach stopped");
+
+    // face 2's lower side 0.05 h over the slave: the slave is behind it, and
+    // approaches it, but has entered the cell of face 1 (face 2's side has
+    // none here)
+    const auto         behind        = inside_one_cell(-0.05 * h);
+    const unsigned int master_behind = std::get<0>(behind);
+    const bool         pushed_behind = std::get<2>(behind);
+    std::cout << "a+ of face 0 inside the lower cell of face 1, behind face "
+                 "2's lower side: held against "
+              << names[master_behind] << ", face 2's lower side pushed: "
+              << (pushed_behind ? "yes" : "no") << "\n";
+    check(master_behind == 0 && !pushed_behind && !pushed,
+          "inside a cell, held against that cell's side only, not also "
+          "against the closer side it is behind");
   }
 
   {
