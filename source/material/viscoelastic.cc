@@ -570,28 +570,51 @@ namespace pbx
                       two_G[i] *
                         (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.)))));
         }
+      // The exponentials one by one; 1 - gamma is kept in the stiffness
+      // entry, and the division by x is done for all lanes below.
+      bool any_exact = false;
+      for (unsigned int l = 0; l < lanes; ++l)
+        for (unsigned int i = 0; i < n_active[l]; ++i)
+          {
+            const double x = reduced_step[l] * inv_times[i];
+            if (x < 1e-4)
+              continue;
+            double &g               = gamma[i * lanes + l];
+            double &one_minus_gamma = stiffness[i * lanes + l];
+            if (x < 0.5)
+              {
+                const double em = std::expm1(-x);
+                g               = 1. + em;
+                one_minus_gamma = -em;
+              }
+            else
+              {
+                g               = std::exp(-x);
+                one_minus_gamma = 1. - g;
+              }
+            any_exact = true;
+          }
+      // 2 G_i (1 - gamma) / x where the exponential was taken, in lanes
+      // (elsewhere the entry keeps its four Taylor terms).
+      if (any_exact)
+        {
+          Lanes active_branches;
+          for (unsigned int l = 0; l < lanes; ++l)
+            active_branches[l] = n_active[l];
+          const Lanes smallest = Lanes{} + 1e-4;
+          for (unsigned int i = 0; i < most_active; ++i)
+            {
+              const Lanes x      = reduced * inv_times[i];
+              const Lanes stored = load_lanes(stiffness + i * lanes);
+              const Lanes exact  = two_G[i] * stored / x;
+              store_lanes(stiffness + i * lanes,
+                          (x < smallest) | (active_branches <= double(i)) ?
+                            stored :
+                            exact);
+            }
+        }
       for (unsigned int l = 0; l < lanes; ++l)
         {
-          for (unsigned int i = 0; i < n_active[l]; ++i)
-            {
-              const double x = reduced_step[l] * inv_times[i];
-              if (x < 1e-4)
-                continue;
-              double &g = gamma[i * lanes + l];
-              double  one_minus_gamma;
-              if (x < 0.5)
-                {
-                  const double em = std::expm1(-x);
-                  g               = 1. + em;
-                  one_minus_gamma = -em;
-                }
-              else
-                {
-                  g               = std::exp(-x);
-                  one_minus_gamma = 1. - g;
-                }
-              stiffness[i * lanes + l] = two_G[i] * one_minus_gamma / x;
-            }
           h[coefficient_temperature_index * lanes + l] = temperature[l];
           h[coefficient_step_index * lanes + l]        = time_step;
           h[inverse_reduced_step_index * lanes + l]    = 1. / reduced_step[l];
