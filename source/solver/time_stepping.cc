@@ -173,9 +173,10 @@ namespace pbx
       const auto deformation = model.bulk_forces->update_deformation(
         mesh,
         u,
-        [this](const unsigned int c, const double *Fc) {
-          return step_control.omega2(c, Fc);
-        });
+        [this](const unsigned int c0,
+               const unsigned int n,
+               const Lanes       *F,
+               const Lanes *g) { return step_control.omega2(c0, n, F, g); });
       const unsigned int inverted_cell       = deformation.inverted_cell;
       const double       omega2              = deformation.omega2;
       worst_cell                             = deformation.worst_cell;

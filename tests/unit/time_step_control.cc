@@ -4,11 +4,15 @@
 // so the eigenvalue ratio is r = (1 + 1/lambda^2)/2: 2.5 at lambda = 0.5,
 // 50.5 at lambda = 0.1. A rigid rotation and a uniform dilation J = s^2
 // give r = 1 and 1/s^2. The step is safety x 2/sqrt(r omega_0^2 +
-// omega_coh^2), the initial step when nothing is deformed.
+// omega_coh^2), the initial step when nothing is deformed. The time loop
+// evaluates the bound in SIMD lanes: for eleven triangles (a block of eight
+// and one of three) and deformations up to squeezed and inverted ones, the
+// lanes give the bits of the one-cell function.
 
 #include <pbx/solver/time_stepping.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "../tests.h"
 
@@ -66,5 +70,76 @@ main()
   const double dilation[4] = {1.5, 0, 0, 1.5};
   check(relative_error(control.ratio(0, dilation), 1 / 2.25) < 1e-12,
         "dilation by s: r = 1/s^2");
+
+  // Eleven triangles of random shapes, their F random, in lanes.
+  unsigned long long seed   = 12345;
+  const auto         random = [&seed]() {
+    seed = 6364136223846793005ULL * seed + 1442695040888963407ULL;
+    return double(seed >> 11) / double(1ULL << 53); // [0, 1)
+  };
+  const unsigned int  n_cells = 11;
+  pbx::Mesh::FlatMesh cells;
+  cells.n_cells = n_cells;
+  std::vector<double> cell_omega2;
+  for (unsigned int c = 0; c < n_cells; ++c)
+    {
+      // counterclockwise: (0, 0), (h, y1), (x2, h)
+      const double x1 = h, y1 = 0.5 * h * (random() - 0.5);
+      const double x2 = h * (random() - 0.5), y2 = h;
+      const double two_area = x1 * y2 - x2 * y1;
+      // grad N_a = perp(X_c - X_b) / (2 A), (a, b, c) cyclic
+      cells.cell_gradients.insert(cells.cell_gradients.end(),
+                                  {(y1 - y2) / two_area,
+                                   (x2 - x1) / two_area,
+                                   y2 / two_area,
+                                   -x2 / two_area,
+                                   -y1 / two_area,
+                                   x1 / two_area});
+      cell_omega2.push_back(omega2_0 * (0.5 + random()));
+    }
+  StepSizeControl lanes_control;
+  lanes_control.initialize(cells,
+                           reference,
+                           cell_omega2,
+                           safety * reference.combined,
+                           safety);
+  unsigned int compared = 0, differing = 0;
+  for (unsigned int round = 0; round < 100; ++round)
+    for (unsigned int c0 = 0; c0 < n_cells; c0 += pbx::n_lanes)
+      {
+        const unsigned int n = std::min(pbx::n_lanes, n_cells - c0);
+        double             Fd[4][pbx::n_lanes], gd[6][pbx::n_lanes];
+        double             Fc[pbx::n_lanes][4];
+        for (unsigned int l = 0; l < pbx::n_lanes; ++l)
+          {
+            const unsigned int c = c0 + std::min(l, n - 1);
+            // from near the identity to squeezed, sheared and inverted
+            const double scale = round % 4 == 3 ? 2. : 0.3;
+            for (unsigned int k = 0; k < 4; ++k)
+              Fc[l][k] =
+                (k == 0 || k == 3 ? 1. : 0.) + scale * (random() - 0.5);
+            for (unsigned int k = 0; k < 4; ++k)
+              Fd[k][l] = Fc[std::min(l, n - 1)][k];
+            for (unsigned int k = 0; k < 6; ++k)
+              gd[k][l] = cells.cell_gradients[6 * c + k];
+          }
+        pbx::Lanes F[4], g[6];
+        for (unsigned int k = 0; k < 4; ++k)
+          F[k] = pbx::load_lanes(Fd[k]);
+        for (unsigned int k = 0; k < 6; ++k)
+          g[k] = pbx::load_lanes(gd[k]);
+        const pbx::Lanes w2 = lanes_control.omega2(c0, n, F, g);
+        for (unsigned int l = 0; l < n; ++l)
+          {
+            const double one  = lanes_control.omega2(c0 + l, Fc[l]);
+            const double lane = w2[l];
+            ++compared;
+            differing += std::memcmp(&one, &lane, sizeof(double)) != 0;
+          }
+      }
+  std::cout << "bounds compared in lanes: " << compared
+            << ", differing bits: " << differing << "\n";
+  check(compared == 1100 && differing == 0,
+        "the bound in SIMD lanes = the one-cell bound, to the bit");
   return pbx_tests::exit_code();
 }

@@ -2,9 +2,11 @@
 #define pbx_material_bulk_forces_h
 
 #include <pbx/base/checkpoint.h>
+#include <pbx/base/lanes.h>
 #include <pbx/material/bulk_law.h>
 #include <pbx/mesh/flat_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -54,34 +56,68 @@ namespace pbx
 
       /**
        * F = I + sum_a u_a (x) grad_X N_a of every cell at the displacement
-       * @p u (local numbering), the last one kept as F_old. @p omega2(c, F)
-       * is the eigenvalue bound of cell c at F (1/s^2), for the step control.
+       * @p u (local numbering), the last one kept as F_old.
+       * @p omega2(c0, n, F, g) is the eigenvalue bound (1/s^2), for the step
+       * control, of the n <= n_lanes cells from c0 in SIMD lanes: F the four
+       * components and g the six reference shape function gradients of each
+       * lane's cell, the lanes past the last cell repeating it.
        */
-      template <typename CellEigenvalue>
+      template <typename CellEigenvalues>
       Deformation
-      update_deformation(const Mesh::FlatMesh &mesh,
-                         const double         *u,
-                         const CellEigenvalue &omega2)
+      update_deformation(const Mesh::FlatMesh  &mesh,
+                         const double          *u,
+                         const CellEigenvalues &omega2)
       {
         std::swap(F, F_old);
         Deformation result;
-        for (unsigned int c = 0; c < mesh.n_cells; ++c)
+        // The displacements and gradients of a block of cells one by one
+        // (gathers cost more than scalar loads), then F and the bound in
+        // lanes, each lane by the operations of one cell; the block's
+        // first inverted cell and largest bound in the order of the cells.
+        for (unsigned int c0 = 0; c0 < mesh.n_cells; c0 += n_lanes)
           {
-            const unsigned int *d  = &mesh.cell_dofs[6 * c];
-            const double       *g  = &mesh.cell_gradients[6 * c];
-            double             *Fc = &F[4 * c];
-            Fc[0] = 1 + u[d[0]] * g[0] + u[d[2]] * g[2] + u[d[4]] * g[4];
-            Fc[1] = u[d[0]] * g[1] + u[d[2]] * g[3] + u[d[4]] * g[5];
-            Fc[2] = u[d[1]] * g[0] + u[d[3]] * g[2] + u[d[5]] * g[4];
-            Fc[3] = 1 + u[d[1]] * g[1] + u[d[3]] * g[3] + u[d[5]] * g[5];
-            if (!(Fc[0] * Fc[3] - Fc[1] * Fc[2] > 0) &&
-                result.inverted_cell == invalid)
-              result.inverted_cell = c;
-            const double w2 = omega2(c, Fc);
-            if (w2 > result.omega2)
+            const unsigned int n = std::min(n_lanes, mesh.n_cells - c0);
+            alignas(64) double ud[6][n_lanes], gd[6][n_lanes];
+            for (unsigned int l = 0; l < n_lanes; ++l)
               {
-                result.omega2     = w2;
-                result.worst_cell = c;
+                const unsigned int  c = c0 + std::min(l, n - 1);
+                const unsigned int *d = &mesh.cell_dofs[6 * c];
+                const double       *g = &mesh.cell_gradients[6 * c];
+                for (unsigned int k = 0; k < 6; ++k)
+                  {
+                    ud[k][l] = u[d[k]];
+                    gd[k][l] = g[k];
+                  }
+              }
+            Lanes ua[6], g[6];
+            for (unsigned int k = 0; k < 6; ++k)
+              {
+                ua[k] = load_lanes(ud[k]);
+                g[k]  = load_lanes(gd[k]);
+              }
+            const Lanes        Fl[4] = {1. + ua[0] * g[0] + ua[2] * g[2] +
+                                          ua[4] * g[4],
+                                        ua[0] * g[1] + ua[2] * g[3] + ua[4] * g[5],
+                                        ua[1] * g[0] + ua[3] * g[2] + ua[5] * g[4],
+                                        1. + ua[1] * g[1] + ua[3] * g[3] +
+                                          ua[5] * g[5]};
+            alignas(64) double Fb[4][n_lanes], J[n_lanes], w2[n_lanes];
+            for (unsigned int k = 0; k < 4; ++k)
+              store_lanes(Fb[k], Fl[k]);
+            store_lanes(J, Fl[0] * Fl[3] - Fl[1] * Fl[2]);
+            store_lanes(w2, omega2(c0, n, Fl, g));
+            for (unsigned int l = 0; l < n; ++l)
+              {
+                const unsigned int c = c0 + l;
+                for (unsigned int k = 0; k < 4; ++k)
+                  F[4 * c + k] = Fb[k][l];
+                if (!(J[l] > 0) && result.inverted_cell == invalid)
+                  result.inverted_cell = c;
+                if (w2[l] > result.omega2)
+                  {
+                    result.omega2     = w2[l];
+                    result.worst_cell = c;
+                  }
               }
           }
         return result;

@@ -102,6 +102,39 @@ namespace pbx
         return omega2_reference[c] * ratio(c, Fc);
       }
 
+      /**
+       * omega2() of the @p n <= n_lanes cells from @p c0 in SIMD lanes, to
+       * the bit: @p F their deformation gradients and @p g their reference
+       * shape function gradients (grad_X N_a, x then y, a = 0, 1, 2) by
+       * component, the lanes past the last cell repeating it
+       * (Material::BulkForces::update_deformation()).
+       */
+      Lanes
+      omega2(const unsigned int c0,
+             const unsigned int n,
+             const Lanes       *F,
+             const Lanes       *g) const
+      {
+        alignas(64) double reference[n_lanes], inverse[n_lanes];
+        for (unsigned int l = 0; l < n_lanes; ++l)
+          {
+            const unsigned int c = c0 + std::min(l, n - 1);
+            reference[l]         = omega2_reference[c];
+            inverse[l]           = inverse_gradient2[c];
+          }
+        const Lanes inv_J   = 1. / (F[0] * F[3] - F[1] * F[2]);
+        Lanes       largest = Lanes{};
+        for (unsigned int a = 0; a < 3; ++a)
+          {
+            const Lanes gx = F[3] * g[2 * a] - F[2] * g[2 * a + 1];
+            const Lanes gy = -F[1] * g[2 * a] + F[0] * g[2 * a + 1];
+            const Lanes r  = gx * gx + gy * gy;
+            largest        = largest < r ? r : largest; // std::max
+          }
+        return load_lanes(reference) *
+               (largest * inv_J * inv_J * load_lanes(inverse));
+      }
+
       /** The step (s) for the largest bulk eigenvalue @p omega2_bulk over
        * all cells: safety x 2/sqrt(omega2_bulk + omega_coh^2). */
       double
