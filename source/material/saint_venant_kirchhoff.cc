@@ -70,27 +70,57 @@ namespace pbx
       return mu;
     }
 
+    namespace
+    {
+      /** P = F S(E) and W of one cell, for stress() and the lanes of
+       * update(). */
+      inline void
+      svk_stress(const double  lambda,
+                 const double  mu,
+                 const double *F,
+                 double       *P,
+                 double       &energy)
+      {
+        // Green-Lagrange strain E = (F^T F - I)/2, in-plane block.
+        const double E00 = 0.5 * (F[0] * F[0] + F[2] * F[2] - 1.);
+        const double E11 = 0.5 * (F[1] * F[1] + F[3] * F[3] - 1.);
+        const double E01 = 0.5 * (F[0] * F[1] + F[2] * F[3]);
+        const double trE = E00 + E11;
+        // Second Piola-Kirchhoff S = lambda tr(E) I + 2 mu E.
+        const double S00 = lambda * trE + 2 * mu * E00;
+        const double S11 = lambda * trE + 2 * mu * E11;
+        const double S01 = 2 * mu * E01;
+        // P = F S
+        P[0]   = F[0] * S00 + F[1] * S01;
+        P[1]   = F[0] * S01 + F[1] * S11;
+        P[2]   = F[2] * S00 + F[3] * S01;
+        P[3]   = F[2] * S01 + F[3] * S11;
+        energy = 0.5 * lambda * trE * trE +
+                 mu * (E00 * E00 + E11 * E11 + 2 * E01 * E01);
+      }
+    } // namespace
+
     void
     SaintVenantKirchhoff::stress(const double *F,
                                  double       *P,
                                  double       &energy) const
     {
-      // Green-Lagrange strain E = (F^T F - I)/2, in-plane block.
-      const double E00 = 0.5 * (F[0] * F[0] + F[2] * F[2] - 1.);
-      const double E11 = 0.5 * (F[1] * F[1] + F[3] * F[3] - 1.);
-      const double E01 = 0.5 * (F[0] * F[1] + F[2] * F[3]);
-      const double trE = E00 + E11;
-      // Second Piola-Kirchhoff S = lambda tr(E) I + 2 mu E.
-      const double S00 = lambda * trE + 2 * mu * E00;
-      const double S11 = lambda * trE + 2 * mu * E11;
-      const double S01 = 2 * mu * E01;
-      // P = F S
-      P[0] = F[0] * S00 + F[1] * S01;
-      P[1] = F[0] * S01 + F[1] * S11;
-      P[2] = F[2] * S00 + F[3] * S01;
-      P[3] = F[2] * S01 + F[3] * S11;
-      energy =
-        0.5 * lambda * trE * trE + mu * (E00 * E00 + E11 * E11 + 2 * E01 * E01);
+      svk_stress(lambda, mu, F, P, energy);
+    }
+
+    void
+    SaintVenantKirchhoff::update(const double, const CellBatch &batch) const
+    {
+      const double  l = lambda, m = mu;
+      const double *F = batch.F;
+      double       *P = batch.P, *W = batch.stored_energy;
+      double       *D = batch.dissipation;
+#pragma omp simd
+      for (std::size_t c = 0; c < batch.n_cells; ++c)
+        {
+          svk_stress(l, m, F + 4 * c, P + 4 * c, W[c]);
+          D[c] = 0;
+        }
     }
 
     PBX_REGISTER_BULK_LAW(

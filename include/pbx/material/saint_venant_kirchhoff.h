@@ -45,6 +45,11 @@ namespace pbx
       void
       stress(const double *F, double *P, double &energy) const override;
 
+      /** stress() of every cell of @p batch, in SIMD lanes (the same
+       * operations per cell, so the same bits). */
+      void
+      update(const double time_step, const CellBatch &batch) const override;
+
     private:
       double young;
       double lambda;
