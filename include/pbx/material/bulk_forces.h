@@ -74,48 +74,59 @@ namespace pbx
         // (gathers cost more than scalar loads), then F and the bound in
         // lanes, each lane by the operations of one cell; the block's
         // first inverted cell and largest bound in the order of the cells.
-        for (unsigned int c0 = 0; c0 < mesh.n_cells; c0 += n_lanes)
+        // The copies of a whole block come first, so that the lanes' loads
+        // do not wait on the stores just made.
+        constexpr unsigned int block = 8 * n_lanes;
+        alignas(64) double     ud[6][block], gd[6][block];
+        alignas(64) double     Fb[4][block], J[block], w2[block];
+        for (unsigned int first = 0; first < mesh.n_cells; first += block)
           {
-            const unsigned int n = std::min(n_lanes, mesh.n_cells - c0);
-            alignas(64) double ud[6][n_lanes], gd[6][n_lanes];
-            for (unsigned int l = 0; l < n_lanes; ++l)
+            const unsigned int n_block = std::min(block, mesh.n_cells - first);
+            // rounded up to whole lanes, the last cell repeated
+            const unsigned int n_rounded =
+              (n_block + n_lanes - 1) / n_lanes * n_lanes;
+            for (unsigned int i = 0; i < n_rounded; ++i)
               {
-                const unsigned int  c = c0 + std::min(l, n - 1);
+                const unsigned int  c = first + std::min(i, n_block - 1);
                 const unsigned int *d = &mesh.cell_dofs[6 * c];
                 const double       *g = &mesh.cell_gradients[6 * c];
                 for (unsigned int k = 0; k < 6; ++k)
                   {
-                    ud[k][l] = u[d[k]];
-                    gd[k][l] = g[k];
+                    ud[k][i] = u[d[k]];
+                    gd[k][i] = g[k];
                   }
               }
-            Lanes ua[6], g[6];
-            for (unsigned int k = 0; k < 6; ++k)
+            for (unsigned int i0 = 0; i0 < n_rounded; i0 += n_lanes)
               {
-                ua[k] = load_lanes(ud[k]);
-                g[k]  = load_lanes(gd[k]);
-              }
-            const Lanes        Fl[4] = {1. + ua[0] * g[0] + ua[2] * g[2] +
-                                          ua[4] * g[4],
-                                        ua[0] * g[1] + ua[2] * g[3] + ua[4] * g[5],
-                                        ua[1] * g[0] + ua[3] * g[2] + ua[5] * g[4],
-                                        1. + ua[1] * g[1] + ua[3] * g[3] +
-                                          ua[5] * g[5]};
-            alignas(64) double Fb[4][n_lanes], J[n_lanes], w2[n_lanes];
-            for (unsigned int k = 0; k < 4; ++k)
-              store_lanes(Fb[k], Fl[k]);
-            store_lanes(J, Fl[0] * Fl[3] - Fl[1] * Fl[2]);
-            store_lanes(w2, omega2(c0, n, Fl, g));
-            for (unsigned int l = 0; l < n; ++l)
-              {
-                const unsigned int c = c0 + l;
-                for (unsigned int k = 0; k < 4; ++k)
-                  F[4 * c + k] = Fb[k][l];
-                if (!(J[l] > 0) && result.inverted_cell == invalid)
-                  result.inverted_cell = c;
-                if (w2[l] > result.omega2)
+                Lanes ua[6], g[6];
+                for (unsigned int k = 0; k < 6; ++k)
                   {
-                    result.omega2     = w2[l];
+                    ua[k] = load_lanes(ud[k] + i0);
+                    g[k]  = load_lanes(gd[k] + i0);
+                  }
+                const Lanes Fl[4] = {1. + ua[0] * g[0] + ua[2] * g[2] +
+                                       ua[4] * g[4],
+                                     ua[0] * g[1] + ua[2] * g[3] + ua[4] * g[5],
+                                     ua[1] * g[0] + ua[3] * g[2] + ua[5] * g[4],
+                                     1. + ua[1] * g[1] + ua[3] * g[3] +
+                                       ua[5] * g[5]};
+                for (unsigned int k = 0; k < 4; ++k)
+                  store_lanes(Fb[k] + i0, Fl[k]);
+                store_lanes(J + i0, Fl[0] * Fl[3] - Fl[1] * Fl[2]);
+                store_lanes(
+                  w2 + i0,
+                  omega2(first + i0, std::min(n_lanes, n_block - i0), Fl, g));
+              }
+            for (unsigned int i = 0; i < n_block; ++i)
+              {
+                const unsigned int c = first + i;
+                for (unsigned int k = 0; k < 4; ++k)
+                  F[4 * c + k] = Fb[k][i];
+                if (!(J[i] > 0) && result.inverted_cell == invalid)
+                  result.inverted_cell = c;
+                if (w2[i] > result.omega2)
+                  {
+                    result.omega2     = w2[i];
                     result.worst_cell = c;
                   }
               }
