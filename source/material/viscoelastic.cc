@@ -669,15 +669,24 @@ namespace pbx
             uniform = uniform &&
                       h[coefficient_n_active_index * lanes + l] == n_active &&
                       h[n_active_index * lanes + l] == n_active;
+          // A whole block reads its F and writes its P as columns of the
+          // contiguous rows of its cells.
+          const bool full = n_cells == lanes;
           if (uniform)
             {
               Lanes F_lanes[4], F_old_lanes[4], P_lanes[4], psi, d;
-              for (unsigned int k = 0; k < 4; ++k)
-                for (unsigned int l = 0; l < lanes; ++l)
-                  {
-                    F_lanes[k][l]     = F[l][k];
-                    F_old_lanes[k][l] = F_old[l][k];
-                  }
+              if (full)
+                {
+                  load_columns(batch.F + 4 * c0, F_lanes);
+                  load_columns(batch.F_old + 4 * c0, F_old_lanes);
+                }
+              else
+                for (unsigned int k = 0; k < 4; ++k)
+                  for (unsigned int l = 0; l < lanes; ++l)
+                    {
+                      F_lanes[k][l]     = F[l][k];
+                      F_old_lanes[k][l] = F_old[l][k];
+                    }
               const unsigned int n = static_cast<unsigned int>(n_active);
               integrate(F_lanes,
                         F_old_lanes,
@@ -690,6 +699,16 @@ namespace pbx
                         P_lanes,
                         psi,
                         d);
+              if (full)
+                {
+                  // written here, not by the copies below
+                  store_columns(P_lanes, batch.P + 4 * c0);
+                  if (batch.stored_energy != nullptr)
+                    store_lanes(batch.stored_energy + c0, psi);
+                  if (batch.dissipation != nullptr)
+                    store_lanes(batch.dissipation + c0, d);
+                  continue;
+                }
               for (unsigned int l = 0; l < lanes; ++l)
                 {
                   for (unsigned int k = 0; k < 4; ++k)

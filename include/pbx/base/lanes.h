@@ -35,6 +35,57 @@ namespace pbx
   {
     std::memcpy(p, &v, sizeof(v));
   }
+
+  /** Index vectors of __builtin_shuffle() on Lanes. */
+  using LaneIndices =
+    long long __attribute__((vector_size(n_lanes * sizeof(long long))));
+
+  /**
+   * The n_lanes rows of four values at @p p (4 n_lanes contiguous doubles,
+   * row by row) as four Lanes, one per column: out[k][l] = p[4 l + k].
+   * Only moves data (four loads and eight shuffles instead of a gather per
+   * column).
+   */
+  inline void
+  load_columns(const double *p, Lanes out[4])
+  {
+    static_assert(n_lanes == 8, "written for 8 lanes");
+    const Lanes a0 = load_lanes(p), a1 = load_lanes(p + 8),
+                a2 = load_lanes(p + 16), a3 = load_lanes(p + 24);
+    const LaneIndices even = {0, 4, 8, 12, 1, 5, 9, 13},
+                      odd  = {2, 6, 10, 14, 3, 7, 11, 15},
+                      low  = {0, 1, 2, 3, 8, 9, 10, 11},
+                      high = {4, 5, 6, 7, 12, 13, 14, 15};
+    // columns 0 and 1 (2 and 3) of rows 0-3 and of rows 4-7
+    const Lanes t0 = __builtin_shuffle(a0, a1, even),
+                t1 = __builtin_shuffle(a0, a1, odd),
+                t2 = __builtin_shuffle(a2, a3, even),
+                t3 = __builtin_shuffle(a2, a3, odd);
+    out[0]         = __builtin_shuffle(t0, t2, low);
+    out[1]         = __builtin_shuffle(t0, t2, high);
+    out[2]         = __builtin_shuffle(t1, t3, low);
+    out[3]         = __builtin_shuffle(t1, t3, high);
+  }
+
+  /** The inverse of load_columns(): p[4 l + k] = in[k][l]. */
+  inline void
+  store_columns(const Lanes in[4], double *p)
+  {
+    static_assert(n_lanes == 8, "written for 8 lanes");
+    const LaneIndices first  = {0, 8, 1, 9, 2, 10, 3, 11},
+                      second = {4, 12, 5, 13, 6, 14, 7, 15},
+                      low    = {0, 1, 8, 9, 2, 3, 10, 11},
+                      high   = {4, 5, 12, 13, 6, 7, 14, 15};
+    // (column 0, column 1) and (2, 3) pairs of rows 0-3 and of rows 4-7
+    const Lanes t0 = __builtin_shuffle(in[0], in[1], first),
+                t1 = __builtin_shuffle(in[2], in[3], first),
+                t2 = __builtin_shuffle(in[0], in[1], second),
+                t3 = __builtin_shuffle(in[2], in[3], second);
+    store_lanes(p, __builtin_shuffle(t0, t1, low));
+    store_lanes(p + 8, __builtin_shuffle(t0, t1, high));
+    store_lanes(p + 16, __builtin_shuffle(t2, t3, low));
+    store_lanes(p + 24, __builtin_shuffle(t2, t3, high));
+  }
 } // namespace pbx
 
 #endif
