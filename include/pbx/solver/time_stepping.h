@@ -95,7 +95,9 @@ namespace pbx
         return largest * inv_J * inv_J * inverse_gradient2[c];
       }
 
-      /** omega_c0^2 r_c of cell @p c (1/s^2). */
+      /** omega_c0^2 r_c of cell @p c (1/s^2): the definition, one cell at a
+       * time; the time loop takes the same numbers from the lanes version
+       * below (unit/time_step_control compares the two to the bit). */
       double
       omega2(const unsigned int c, const double *Fc) const
       {
