@@ -1,3 +1,4 @@
+#include <pbx/base/lanes.h>
 #include <pbx/cohesive/face_frame.h>
 #include <pbx/contact/contact_surfaces.h>
 
@@ -841,56 +842,67 @@ namespace pbx
           // else 0
           double *const    inside_c1 = candidate_inside.data();
           constexpr double none      = std::numeric_limits<double>::max();
-          // Candidate j, its results written at position out.
-          const auto test = [&](const unsigned int j, const unsigned int out)
-            __attribute__((always_inline))
-          {
-            const std::size_t k  = std::size_t(segment[j]);
-            const double      x1 = ends[4 * k] + shift[j];
-            const double      y1 = ends[4 * k + 1];
-            const double      x2 = ends[4 * k + 2] + shift[j];
-            const double      y2 = ends[4 * k + 3];
-            const double      ex = x2 - x1;
-            const double      ey = y2 - y1;
-            const double      l2 = ex * ex + ey * ey;
-            const double      rx = xs - x1, ry = ys - y1;
-            const double      xi = (rx * ex + ry * ey) / l2;
-            const double      xc = std::min(1., std::max(0., xi));
-            const double      dx = rx - xc * ex, dy = ry - xc * ey;
-            // distance, and among equally close segments (a shared end)
-            // the one the slave projects into; none for a segment not
-            // facing the slave's side (nor for a degenerate one: NaN)
-            const double d =
-              dx * dx + dy * dy +
-              (xi < -xi_tolerance || xi > 1 + xi_tolerance ? 1e-12 * l2 : 0.);
-            const double f = onx * ey - ony * ex < 0. && d < none ? d : none;
-            distance[out]  = f;
-            // inside the cell (counter-clockwise x1, x2, x3)? (false for a
-            // segment without a cell: its apex is NaN)
-            const double x3 = apex[2 * k] + shift[j];
-            const double y3 = apex[2 * k + 1];
-            const double c1 = ex * ry - ey * rx;
-            const double c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
-            const double c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
-            inside_c1[out] =
-              f < none && c1 > 0. && c2 > 0. && c3 > 0. ? c1 : 0.;
-          };
-          // In whole vectors, the last one too (the last candidate repeated
-          // in the lanes past the end, whose results are not read): one at a
-          // time, in a remainder loop, the time sat after its branches.
+          // Eight candidates side by side in Lanes (the operations of one
+          // candidate at a time, in its order), from candidate b: the ends
+          // and apex of each segment one load each, moved into columns (as
+          // an omp simd loop with gathers and scatters, this test was most
+          // of the loop's time late in a run); the lanes past the last
+          // candidate repeat it, and their results are not read.
+          Lanes xs_, ys_;
+          for (unsigned int l = 0; l < n_lanes; ++l)
+            {
+              xs_[l] = xs;
+              ys_[l] = ys;
+            }
+          const Lanes zero = {}, one = zero + 1., none_ = zero + none;
           for (unsigned int b = 0; b < n_candidates; b += candidate_lanes)
-            if (b + candidate_lanes <= n_candidates)
-              {
-#pragma omp simd
-                for (unsigned int l = 0; l < candidate_lanes; ++l)
-                  test(b + l, b + l);
-              }
-            else
-              {
-#pragma omp simd
-                for (unsigned int l = 0; l < candidate_lanes; ++l)
-                  test(std::min(b + l, n_candidates - 1), b + l);
-              }
+            {
+              static_assert(candidate_lanes == n_lanes);
+              const double      *end_rows[n_lanes], *apex_rows[n_lanes];
+              alignas(64) double shifts[n_lanes];
+              for (unsigned int l = 0; l < n_lanes; ++l)
+                {
+                  const unsigned int j = std::min(b + l, n_candidates - 1);
+                  const std::size_t  k = std::size_t(segment[j]);
+                  end_rows[l]          = ends + 4 * k;
+                  apex_rows[l]         = apex + 2 * k;
+                  shifts[l]            = shift[j];
+                }
+              Lanes e[4], a[2];
+              load_row_columns(end_rows, e);
+              load_pair_columns(apex_rows, a);
+              const Lanes sh = load_lanes(shifts);
+              const Lanes x1 = e[0] + sh, y1 = e[1];
+              const Lanes x2 = e[2] + sh, y2 = e[3];
+              const Lanes ex = x2 - x1, ey = y2 - y1;
+              const Lanes l2 = ex * ex + ey * ey;
+              const Lanes rx = xs_ - x1, ry = ys_ - y1;
+              const Lanes xi = (rx * ex + ry * ey) / l2;
+              // std::min(1., std::max(0., xi))
+              const Lanes above = 0. < xi ? xi : zero;
+              const Lanes xc    = above < 1. ? above : one;
+              const Lanes dx = rx - xc * ex, dy = ry - xc * ey;
+              // distance, and among equally close segments (a shared end)
+              // the one the slave projects into; none for a segment not
+              // facing the slave's side (nor for a degenerate one: NaN)
+              const Lanes d =
+                dx * dx + dy * dy +
+                ((xi < -xi_tolerance) | (xi > 1 + xi_tolerance) ? 1e-12 * l2 :
+                                                                  zero);
+              const auto  facing = ((onx * ey - ony * ex) < 0.) & (d < none);
+              const Lanes f      = facing ? d : none_;
+              store_lanes(distance + b, f);
+              // inside the cell (counter-clockwise x1, x2, x3)? (false for a
+              // segment without a cell: its apex is NaN)
+              const Lanes x3 = a[0] + sh, y3 = a[1];
+              const Lanes c1 = ex * ry - ey * rx;
+              const Lanes c2 = (x3 - x2) * (ys_ - y2) - (y3 - y2) * (xs_ - x2);
+              const Lanes c3 = (x1 - x3) * (ys_ - y3) - (y1 - y3) * (xs_ - x3);
+              store_lanes(inside_c1 + b,
+                          (f < none) & (c1 > 0.) & (c2 > 0.) & (c3 > 0.) ?
+                            c1 :
+                            zero);
+            }
           // The first closest: the least distance in SIMD lanes (exact in
           // any order; no NaN among them), then its first index.
           double best_distance = none;
