@@ -41,6 +41,11 @@ namespace pbx
        * in the vectors, and their loads stalled the loop. */
       constexpr unsigned int prefetch_distance = 8;
 
+      /** Local dofs (each in one cell) from which the face loop prefetches:
+       * below, with f of up to about 4 MB, the prefetches cost more than
+       * they save (measured on 1 and 2 processes, doc/benchmark.md). */
+      constexpr std::size_t prefetch_from_dofs = std::size_t(1) << 19;
+
       /** Faces evaluated side by side before their forces are added. */
       constexpr unsigned int block_size = 64;
 
@@ -269,6 +274,9 @@ namespace pbx
       for (unsigned int t = 0; t < n_interface_types; ++t)
         ranges[t] = laws.law(t).elastic_range();
       static_assert(held == 0, "ElasticBlock::evaluate() reads held as 0");
+      const bool prefetch =
+        mesh.cell_dofs.size() + mesh.ghost_cell_dofs.size() >=
+        prefetch_from_dofs;
       ElasticBlock block;
       for (unsigned int first = 0; first < n_faces; first += block_size)
         {
@@ -289,7 +297,7 @@ namespace pbx
                            n_block);
           for (unsigned int k = first; k < first + n_block; ++k)
             {
-              if (k + prefetch_distance < n_faces)
+              if (prefetch && k + prefetch_distance < n_faces)
                 {
                   const unsigned int *ahead =
                     &mesh.face_dofs[8 * (k + prefetch_distance)];
