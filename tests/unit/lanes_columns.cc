@@ -9,7 +9,6 @@
 #include <pbx/base/lanes.h>
 
 #include <cmath>
-#include <cstdint>
 #include <iostream>
 #include <limits>
 #include <tests.h>
