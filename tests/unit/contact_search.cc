@@ -16,7 +16,8 @@
 // push it out. A slave inside the cell of a failed side is held against
 // that side, also where it lies just above another, closer side, and against
 // that side only where it lies just behind the closer side; inside the cells
-// of two sides, against both.
+// of two sides, against both. Of two sides equally close to a slave (at the
+// end they share), it is judged against the one it projects into.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -406,6 +407,51 @@ main(int argc, char **argv)
     check(unchanged && contact.statistics().closed_pairs == 0 &&
             contact.step_ledger().normal_loss == 0,
           "a held penetration is not pushed out when the face normal turns");
+  }
+  {
+    // Among candidates equally close to a slave (at the end they share) it
+    // is judged against one it projects into: a released node a+ of face 0,
+    // 0.01 h behind the lower side of one face A (from (c, 0) to (c - h,
+    // 0)) right at its end (c, 0), approaching it; the lower side of another
+    // face B is turned to run from (c, 0) to (c - h, h), so the slave lies
+    // as close to B's end as to A's but outside B's range. Judged against B
+    // it would not be held at all. Once with A = face 1 (c = 2 h) and once
+    // with A = face 2 (c = 3 h), so that the two come in either order.
+    const auto corner = [&](const unsigned int a_face) {
+      const unsigned int b_face = 3 - a_face; // the other of faces 1 and 2
+      const double       c      = (a_face + 1) * h;
+      const Strip        strip(3, h, pbx::Cohesive::grain, 0, false);
+      ContactSurfaces    contact(laws_with(mu), strip.view);
+      register_all(contact, 3);
+      OneCorrection step(24, m, dt);
+      free_only_a_plus(step, 24, m);
+      // B's lower side: b- (dofs 8 k + 4, 5) at (c, 0), a- (8 k, 8 k + 1)
+      // at (c - h, h); its reference is a- at (k h, 0), b- at ((k + 1) h, 0)
+      const unsigned int k = b_face;
+      step.u[8 * k + 4]    = c - (k + 1) * h;
+      step.u[8 * k]        = c - h - k * h;
+      step.u[8 * k + 1]    = h;
+      // a+ of face 0 to (c, -0.01 h), b+ along (its own side still faces
+      // down), approaching A by delta within the step
+      const double delta = 1e-3 * h;
+      step.u[2]          = c;
+      step.u[3]          = -0.01 * h;
+      step.u[6]          = c;
+      step.u[7]          = -0.01 * h;
+      step.v[3]          = -delta / dt;
+      step.correct(contact);
+      const unsigned int master =
+        contact.master_of(contact.slave_of_face_node(0, 2));
+      return master == contact.segment_of_face(a_face, 0) &&
+             std::abs((step.u[3] + 0.01 * h) / delta - 1) < 1e-9;
+    };
+    const bool held_1 = corner(1), held_2 = corner(2);
+    std::cout << "a+ of face 0 at the end shared with a turned side: held "
+                 "against the side it projects into: "
+              << (held_1 ? "yes" : "no") << ", " << (held_2 ? "yes" : "no")
+              << "\n";
+    check(held_1 && held_2,
+          "equally close candidates: the one the slave projects into");
   }
   return pbx_tests::exit_code();
 }
