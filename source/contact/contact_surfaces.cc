@@ -86,10 +86,6 @@ namespace pbx
        * loop asks the cache for. */
       constexpr unsigned int slave_prefetch_distance = 4;
 
-      /** Candidates tested together in the node-to-segment loop: 8 doubles,
-       * one AVX-512 vector or two of AVX2. */
-      constexpr unsigned int candidate_lanes = 8;
-
       /** Box of the current segment, shifted by @p dx and inflated by @p r. */
       Box
       segment_box(const double x1,
@@ -830,8 +826,8 @@ namespace pbx
           const unsigned int *segment      = list.segment.data();
           const double       *shift        = list.shift.data();
           // The scratch has room for whole vectors.
-          const unsigned int n_padded = (n_candidates + candidate_lanes - 1) /
-                                        candidate_lanes * candidate_lanes;
+          const unsigned int n_padded =
+            (n_candidates + n_lanes - 1) / n_lanes * n_lanes;
           if (candidate_distance.size() < n_padded)
             {
               candidate_distance.resize(n_padded);
@@ -855,9 +851,8 @@ namespace pbx
               ys_[l] = ys;
             }
           const Lanes zero = {}, one = zero + 1., none_ = zero + none;
-          for (unsigned int b = 0; b < n_candidates; b += candidate_lanes)
+          for (unsigned int b = 0; b < n_candidates; b += n_lanes)
             {
-              static_assert(candidate_lanes == n_lanes);
               const double      *end_rows[n_lanes], *apex_rows[n_lanes];
               alignas(64) double shifts[n_lanes];
               for (unsigned int l = 0; l < n_lanes; ++l)
