@@ -119,13 +119,21 @@ main(int argc, char **argv)
   const std::string huge(100000, '7');
   const std::string short_message =
     pbx::shortened("The value <" + huge + "> is not a number.\nsecond line\n");
-  check(short_message.size() < 400 &&
+  check(short_message.size() < 1200 &&
           short_message.find("characters left out") != std::string::npos &&
           short_message.find("is not a number.") != std::string::npos &&
           short_message.find("\nsecond line\n") != std::string::npos,
         "a 100 kB value in a message is cut to its ends");
   check(pbx::shortened("short\nlines\n") == "short\nlines\n",
         "short lines are kept as they are");
+  const std::string explanation =
+    "Microstructure/multifaceted: grains of diameter up to 160 um (mean + 4 "
+    "SD) are too large for a square of side 900 um: the largest grain must "
+    "fit several times into the square (diameter below about 112.5 um). Use "
+    "a smaller mean diameter or SD, or a larger square. " +
+    std::string(200, '.');
+  check(pbx::shortened(explanation) == explanation,
+        "an explanation of 450 characters is kept whole");
 
   // The line of an entry a check after parsing names.
   {

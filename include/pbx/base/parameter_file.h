@@ -41,10 +41,12 @@ namespace pbx
   /**
    * @p message with every line longer than @p max_line characters cut in
    * the middle, saying how much was left out, so that an error about a huge
-   * value does not echo all of it.
+   * value does not echo all of it. The program's own explanations are one
+   * line each and shorter than the default (the longest are about 500
+   * characters): they are kept whole.
    */
   std::string
-  shortened(const std::string &message, const std::size_t max_line = 240);
+  shortened(const std::string &message, const std::size_t max_line = 1000);
 
   /**
    * Where an error message points into the parameter file: if @p message
