@@ -1,4 +1,5 @@
 #include <pbx/base/lanes.h>
+#include <pbx/base/lanes_exp.h>
 #include <pbx/material/viscoelastic.h>
 
 #include <deal.II/base/exceptions.h>
@@ -528,90 +529,100 @@ namespace pbx
                                             const double *temperature,
                                             double       *h) const
     {
-      // Per lane: the reduced step, and the number of branches integrated
-      // one by one. x_i = reduced step / tau_i grows with i (branches by
-      // decreasing tau_i), so the folded branches (x > 40) are the last.
+      // Per lane: the reduced step dt / A_T, and the number of branches
+      // integrated one by one. x_i = reduced step / tau_i grows with i
+      // (branches by decreasing tau_i, so that 1/tau_i and its products
+      // grow too), so the folded branches (x > 40) are the last: the
+      // branches with x <= 40 are counted. In lanes, A_T = 10^(-C1 dT / (C2
+      // + dT)) by exp_negative(); outside its range (extreme WLF constants)
+      // one by one.
       const double *const inv_times = inverse_times.data();
-      double              reduced_step[lanes];
-      unsigned int        n_active[lanes];
-      unsigned int        most_active = 0;
+      for (unsigned int l = 0; l < lanes; ++l)
+        if (!(temperature[l] > lowest_temperature()))
+          shift_factor(temperature[l]); // throws, with the reason
+      const Lanes zero = Lanes{}, one = zero + 1.;
+      const Lanes dT =
+        load_lanes(temperature) - parameters.reference_temperature;
+      const Lanes exponent =
+        std::log(10.) * parameters.C1 * dT / (parameters.C2 + dT);
+      bool in_range = true;
+      for (unsigned int l = 0; l < lanes; ++l)
+        in_range = in_range && std::abs(exponent[l]) <= 700.;
+      Lanes reduced;
+      if (in_range)
+        reduced = time_step / exp_negative(exponent);
+      else
+        for (unsigned int l = 0; l < lanes; ++l)
+          reduced[l] = time_step / shift_factor(temperature[l]);
+      Lanes active_branches = zero + double(n_branches);
+      if (parameters.fold)
+        {
+          active_branches = zero;
+          for (unsigned int i = 0; i < n_branches; ++i)
+            active_branches +=
+              reduced * inv_times[i] > fold_threshold ? zero : one;
+        }
+      double       reduced_step[lanes];
+      unsigned int n_active[lanes];
+      unsigned int most_active = 0;
+      store_lanes(reduced_step, reduced);
       for (unsigned int l = 0; l < lanes; ++l)
         {
-          reduced_step[l] = time_step / shift_factor(temperature[l]);
-          n_active[l]     = n_branches;
-          if (parameters.fold)
-            for (unsigned int i = 0; i < n_branches; ++i)
-              if (reduced_step[l] * inv_times[i] > fold_threshold)
-                {
-                  n_active[l] = i;
-                  break;
-                }
+          n_active[l] = static_cast<unsigned int>(active_branches[l]);
           most_active = std::max(most_active, n_active[l]);
         }
       // gamma = exp(-x), 1 - alpha = (1 - gamma)/x, without cancellation
-      // for small x. Below x = 1e-4 (the slow branches) four Taylor terms
-      // are exact to round-off (remainder below x^4/24 < 5e-18) and cost no
-      // exp: every branch of every lane takes them, in SIMD lanes, and the
-      // branches at or above x = 1e-4 are then overwritten one by one (x is
-      // capped at 1 there, so that a folded branch's unused entries stay
-      // finite).
+      // for small x, all in SIMD lanes (lanes_exp.h). Below x = 1e-4 (the
+      // slow branches) four Taylor terms are exact to round-off (remainder
+      // below x^4/24 < 5e-18) and cost no exponential; up to x = 0.5 the
+      // series of (1 - gamma)/x; above it e^{-x}, and (1 - gamma)/x by a
+      // division. A folded branch's entries are not used: they keep the
+      // Taylor terms at x capped to 1, so that they stay finite. Each
+      // branch computes only the forms some lane needs: x_i of the lanes
+      // lies between the products of the smallest and the largest reduced
+      // step with 1/tau_i (rounding is monotonic).
       double *const       gamma     = h + branch_offset(3) * lanes;
       double *const       stiffness = h + branch_offset(4) * lanes;
       const double *const two_G     = two_moduli.data();
-      const Lanes         reduced   = load_lanes(reduced_step);
-      const Lanes         one       = Lanes{} + 1.;
+      const Lanes         half = zero + 0.5, slowest = zero + 1e-4;
+      const Lanes         longest = zero + 700.;
+      const double        least_step =
+        *std::min_element(reduced_step, reduced_step + lanes);
+      const double largest_step =
+        *std::max_element(reduced_step, reduced_step + lanes);
       for (unsigned int i = 0; i < most_active; ++i)
         {
           const Lanes exact = reduced * inv_times[i];
           const Lanes x     = exact < one ? exact : one;
-          store_lanes(gamma + i * lanes,
-                      1. - x * (1. - x * (0.5 - x * (1. / 6.))));
-          store_lanes(stiffness + i * lanes,
-                      two_G[i] *
-                        (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.)))));
-        }
-      // The exponentials one by one; 1 - gamma is kept in the stiffness
-      // entry, and the division by x is done for all lanes below.
-      bool any_exact = false;
-      for (unsigned int l = 0; l < lanes; ++l)
-        for (unsigned int i = 0; i < n_active[l]; ++i)
-          {
-            const double x = reduced_step[l] * inv_times[i];
-            if (x < 1e-4)
-              continue;
-            double &g               = gamma[i * lanes + l];
-            double &one_minus_gamma = stiffness[i * lanes + l];
-            if (x < 0.5)
-              {
-                const double em = std::expm1(-x);
-                g               = 1. + em;
-                one_minus_gamma = -em;
-              }
-            else
-              {
-                g               = std::exp(-x);
-                one_minus_gamma = 1. - g;
-              }
-            any_exact = true;
-          }
-      // 2 G_i (1 - gamma) / x where the exponential was taken, in lanes
-      // (elsewhere the entry keeps its four Taylor terms).
-      if (any_exact)
-        {
-          Lanes active_branches;
-          for (unsigned int l = 0; l < lanes; ++l)
-            active_branches[l] = n_active[l];
-          const Lanes smallest = Lanes{} + 1e-4;
-          for (unsigned int i = 0; i < most_active; ++i)
+          Lanes       g     = 1. - x * (1. - x * (0.5 - x * (1. / 6.)));
+          Lanes       k =
+            two_G[i] * (1. - x * (0.5 - x * (1. / 6. - x * (1. / 24.))));
+          const double least = least_step * inv_times[i];
+          const double most  = largest_step * inv_times[i];
+          if (most >= 1e-4)
             {
-              const Lanes x      = reduced * inv_times[i];
-              const Lanes stored = load_lanes(stiffness + i * lanes);
-              const Lanes exact  = two_G[i] * stored / x;
-              store_lanes(stiffness + i * lanes,
-                          (x < smallest) | (active_branches <= double(i)) ?
-                            stored :
-                            exact);
+              const auto taylor =
+                (exact < slowest) | (active_branches <= double(i));
+              if (least < 0.5)
+                {
+                  const Lanes s =
+                    one_minus_exp_over_x(exact < half ? exact : half);
+                  const auto series = exact < half;
+                  g                 = taylor | !series ? g : 1. - exact * s;
+                  k                 = taylor | !series ? k : two_G[i] * s;
+                }
+              if (most >= 0.5)
+                {
+                  const Lanes e =
+                    exp_negative(exact < longest ? exact : longest);
+                  const auto beyond = exact > longest;
+                  const auto full   = !(taylor | (exact < half));
+                  g                 = full ? (beyond ? zero : e) : g;
+                  k                 = full ? two_G[i] * (1. - g) / exact : k;
+                }
             }
+          store_lanes(gamma + i * lanes, g);
+          store_lanes(stiffness + i * lanes, k);
         }
       for (unsigned int l = 0; l < lanes; ++l)
         {
