@@ -90,13 +90,18 @@ namespace pbx
             comm);
           // faces handed to contact, node pairs and slave nodes in contact
           std::vector<unsigned int> contact_counts(3, 0);
+          // full rebuilds of the contact search (each process decides its
+          // own): the most of any process
+          unsigned int rebuilds = 0;
           if (const auto *contact = simulation.get_contact())
             {
               const auto c      = contact->statistics();
               contact_counts[0] = c.faces;
               contact_counts[1] = c.closed_pairs;
               contact_counts[2] = c.closed_slaves;
+              rebuilds          = c.rebuilds;
             }
+          rebuilds = dealii::Utilities::MPI::max(rebuilds, comm);
           dealii::Utilities::MPI::sum(
             dealii::ArrayView<const unsigned int>(contact_counts),
             comm,
@@ -150,6 +155,7 @@ namespace pbx
             << "contact_max_penetration: " << max_penetration << "\n"
             << overlap_lines(simulation, curve) << "contact_sweeps_per_step: "
             << static_cast<double>(stats.contact_sweeps) / n_steps << "\n"
+            << "contact_search_rebuilds: " << rebuilds << "\n"
             << "energy_residual_relative: " << residual_relative << "\n"
             << "steps: " << simulation.step_number() << "\n"
             << "time_step: " << stepping.initial_time_step() << "\n"
