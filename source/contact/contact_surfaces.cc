@@ -579,6 +579,7 @@ namespace pbx
           if (slot_inverse_mass[k] == 0.)
             prescribed_slots.push_back(k);
         }
+      classify_slots(*state.velocity);
       slot_velocity.resize(n);
       slot_position.resize(n);
       slot_old_velocity.resize(n);
@@ -593,6 +594,27 @@ namespace pbx
           slot_position[k]     = u[d];
           // v^{n-1/2,+} = v^{n+1/2,-} - dt M^-1 f^n
           slot_old_velocity[k] = v[d] - dt * f[d] * slot_inverse_mass[k];
+        }
+    }
+
+    void
+    ContactSurfaces::classify_slots(const Vector &vector)
+    {
+      const std::size_t n_owned = vector.locally_owned_size();
+      if (exported_dof.size() != n_owned)
+        {
+          exported_dof.assign(n_owned, 0);
+          for (const auto &range : vector.get_partitioner()->import_indices())
+            for (unsigned int i = range.first; i < range.second; ++i)
+              exported_dof[i] = 1;
+        }
+      for (; classified_slots < touched.size(); ++classified_slots)
+        {
+          const unsigned int d = touched[classified_slots];
+          if (d >= n_owned)
+            ghost_slots.push_back(classified_slots);
+          else if (exported_dof[d] != 0)
+            shared_slots.push_back(classified_slots);
         }
     }
 
@@ -1041,10 +1063,8 @@ namespace pbx
       const auto &partitioner = *scratch.get_partitioner();
       if (partitioner.n_mpi_processes() == 1)
         return;
-      const std::size_t n_owned = scratch.locally_owned_size();
-      for (unsigned int k = 0; k < touched.size(); ++k)
-        if (touched[k] >= n_owned)
-          scratch.local_element(touched[k]) = values[k];
+      for (const unsigned int k : ghost_slots)
+        scratch.local_element(touched[k]) = values[k];
       scratch.compress(dealii::VectorOperation::add);
       // An owned entry may be a ghost of several processes: it is read once
       // (and zeroed), then the totals are sent back if asked.
@@ -1074,9 +1094,8 @@ namespace pbx
       for (const auto &[i, x] : shared_totals)
         scratch.local_element(i) = x;
       scratch.update_ghost_values();
-      for (unsigned int k = 0; k < touched.size(); ++k)
-        if (touched[k] >= n_owned)
-          values[k] = scratch.local_element(touched[k]);
+      for (const unsigned int k : ghost_slots)
+        values[k] = scratch.local_element(touched[k]);
       scratch.zero_out_ghost_values();
       for (const auto &range : partitioner.import_indices())
         for (unsigned int i = range.first; i < range.second; ++i)
@@ -1135,18 +1154,15 @@ namespace pbx
           largest = std::max(largest, std::abs(dv));
         }
       largest_motion += dt * largest;
+      // The new velocities of the owned dofs other processes see, to their
+      // ghosts (the owned slots reach the vectors at the end, write_slots()).
       if (scratch.get_partitioner()->n_mpi_processes() > 1)
         {
-          for (unsigned int k = 0; k < n_slots; ++k)
-            if (touched[k] < n_owned)
-              {
-                v[touched[k]] = vel[k];
-                u[touched[k]] = pos[k];
-              }
+          for (const unsigned int k : shared_slots)
+            v[touched[k]] = vel[k];
           state.velocity->update_ghost_values();
-          for (unsigned int k = 0; k < n_slots; ++k)
-            if (touched[k] >= n_owned)
-              vel[k] = v[touched[k]];
+          for (const unsigned int k : ghost_slots)
+            vel[k] = v[touched[k]];
         }
     }
 

@@ -579,6 +579,11 @@ namespace pbx
       void
       gather_slots(const StepState &state);
 
+      /** Sort the slots made since the last call into ghost_slots and
+       * shared_slots; @p vector gives the partition. */
+      void
+      classify_slots(const Vector &vector);
+
       /** The slot of local dof @p dof, made if it has none. */
       unsigned int
       slot_of(const unsigned int dof)
@@ -697,7 +702,16 @@ namespace pbx
       /** Slots of prescribed components (1/m = 0): their impulses are the
        * supports' reactions. */
       std::vector<unsigned int> prescribed_slots;
-      std::vector<double>       slot_velocity, slot_position, slot_inverse_mass;
+      /** The slots of ghost dofs, and those of owned dofs that other
+       * processes hold as ghosts, in slot order: the only ones the ghost
+       * exchanges of the sweeps move (classify_slots()); the first
+       * classified_slots of touched are classified. Derived from touched,
+       * so not in a checkpoint. */
+      std::vector<unsigned int> ghost_slots, shared_slots;
+      unsigned int              classified_slots = 0;
+      /** Per owned dof: 1 if another process holds it as a ghost. */
+      std::vector<unsigned char> exported_dof;
+      std::vector<double> slot_velocity, slot_position, slot_inverse_mass;
       /** Impulses of the sweep being done; zero outside the sweeps. */
       std::vector<double> slot_impulse;
       /** Constraints at each slot (the k_i of the diagonals). */
