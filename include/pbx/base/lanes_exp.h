@@ -3,6 +3,8 @@
 
 #include <pbx/base/lanes.h>
 
+#include <array>
+
 namespace pbx
 {
   /**
@@ -22,6 +24,33 @@ namespace pbx
 
     /** Terms of e^r for |r| <= ln(2)/2: 0.347^14 / 14! < 5e-18. */
     constexpr unsigned int exp_terms = 14;
+
+    /** (-1)^k / (k + shift)!, k < N, at compile time (the factorials are
+     * exact: 17! < 2^53). */
+    template <unsigned int N>
+    constexpr std::array<double, N>
+    alternating_inverse_factorials(const unsigned int shift)
+    {
+      std::array<double, N> c{};
+      double                factorial = 1;
+      for (unsigned int j = 2; j <= shift; ++j)
+        factorial *= j;
+      for (unsigned int k = 0; k < N; ++k)
+        {
+          if (k + shift > 1)
+            factorial *= k + shift;
+          c[k] = (k % 2 == 0 ? 1. : -1.) / factorial;
+        }
+      return c;
+    }
+
+    /** c_k = (-1)^k / (k + 1)! of the series of (1 - e^{-x})/x */
+    constexpr std::array<double, series_terms> series_coefficients =
+      alternating_inverse_factorials<series_terms>(1);
+
+    /** c_k = (-1)^k / k! of the series of e^{-r} */
+    constexpr std::array<double, exp_terms> exp_coefficients =
+      alternating_inverse_factorials<exp_terms>(0);
   } // namespace lanes_exp
 
   /**
@@ -31,15 +60,9 @@ namespace pbx
   inline Lanes
   one_minus_exp_over_x(const Lanes x)
   {
-    // Horner from the highest term: c_k = (-1)^k / (k + 1)!
-    double c[lanes_exp::series_terms];
-    double factorial = 1;
-    for (unsigned int k = 0; k < lanes_exp::series_terms; ++k)
-      {
-        factorial *= k + 1;
-        c[k] = (k % 2 == 0 ? 1. : -1.) / factorial;
-      }
-    Lanes sum = Lanes{} + c[lanes_exp::series_terms - 1];
+    // Horner from the highest term
+    const auto &c   = lanes_exp::series_coefficients;
+    Lanes       sum = Lanes{} + c[lanes_exp::series_terms - 1];
     for (unsigned int k = lanes_exp::series_terms - 1; k-- > 0;)
       sum = c[k] + x * sum;
     return sum;
@@ -63,14 +86,8 @@ namespace pbx
     const Lanes      n       = (x * log2_e + shifter) - shifter;
     const Lanes      r       = (x - n * ln2_high) - n * ln2_low;
     // e^{-r} = sum_k (-r)^k / k!, Horner from the highest term
-    double c[lanes_exp::exp_terms];
-    double factorial = 1;
-    for (unsigned int k = 0; k < lanes_exp::exp_terms; ++k)
-      {
-        factorial *= (k == 0 ? 1 : k);
-        c[k] = (k % 2 == 0 ? 1. : -1.) / factorial;
-      }
-    Lanes sum = Lanes{} + c[lanes_exp::exp_terms - 1];
+    const auto &c   = lanes_exp::exp_coefficients;
+    Lanes       sum = Lanes{} + c[lanes_exp::exp_terms - 1];
     for (unsigned int k = lanes_exp::exp_terms - 1; k-- > 0;)
       sum = c[k] + r * sum;
     // 2^{-n}: the biased exponent 1023 - n in bits 52-62
