@@ -668,8 +668,15 @@ namespace pbx
             same = same &&
                    T[l] == h[coefficient_temperature_index * lanes + l] &&
                    time_step == h[coefficient_step_index * lanes + l];
+          // (a whole block's temperatures from the batch: T, just written
+          // lane by lane, would be read back as one vector only once the
+          // writes are done)
           if (!same)
-            compute_step_coefficients(time_step, T, h);
+            compute_step_coefficients(time_step,
+                                      n_cells == lanes ?
+                                        batch.temperature + c0 :
+                                        T,
+                                      h);
 
           // Every lane with the same branches integrated now and in the
           // last step: all lanes side by side; otherwise one by one.
