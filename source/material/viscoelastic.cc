@@ -628,8 +628,11 @@ namespace pbx
         {
           h[coefficient_temperature_index * lanes + l] = temperature[l];
           h[coefficient_step_index * lanes + l]        = time_step;
-          h[inverse_reduced_step_index * lanes + l]    = 1. / reduced_step[l];
-          h[coefficient_n_active_index * lanes + l]    = n_active[l];
+          // (a binder frozen by the WLF shift, A_T beyond the doubles, has
+          // a reduced step of 0 and no folded branch to take a rate from)
+          h[inverse_reduced_step_index * lanes + l] =
+            reduced_step[l] > 0 ? 1. / reduced_step[l] : 0.;
+          h[coefficient_n_active_index * lanes + l] = n_active[l];
         }
     }
 

@@ -1,7 +1,10 @@
 // Step strain in pure shear: the deviatoric Kirchhoff stress relaxes as
 // 2 e0 G(t), G(t) = G_inf + sum G_i exp(-t/(tau_i A_T)), at 296 K with the
 // default 22-term table (T0 = 292 K), with and without folding, and with a
-// long-term modulus.
+// long-term modulus. Then WLF constants so extreme (C1 = 400, C2 = 50 K,
+// T0 = 300 K) that log A_T leaves the range of the law's SIMD exponential
+// (|ln A_T| > 700) and the law takes the library's: at 265 K the binder is
+// frozen (G(t) = G_inf + sum G_i), at 600 K wholly relaxed (G(t) = G_inf).
 
 #include <pbx/material/viscoelastic.h>
 
@@ -19,11 +22,10 @@ using namespace viscoelastic_tests;
 namespace
 {
   void
-  run(const std::string &label, const std::string &lines)
+  run(const std::string &label, const std::string &lines, const double T = 296.)
   {
     const auto          law_ptr = make_law(lines);
     const Viscoelastic &law     = dynamic_cast<const Viscoelastic &>(*law_ptr);
-    const double        T       = 296.;
     MaterialPoint       point(law, T);
 
     // Pure shear F = diag(lam, 1/lam) applied in one very short step: then
@@ -80,6 +82,11 @@ main()
   run("default table, folding", "");
   run("default table, no folding", "set Fold fast branches = false\n");
   run("with G_inf = 1 MPa", "set Long-term shear modulus = 1e6\n");
+  const std::string extreme = "set Long-term shear modulus = 1e6\n"
+                              "set WLF C1 = 400\nset WLF C2 = 50\n"
+                              "set WLF reference temperature = 300\n";
+  run("extreme WLF constants, 265 K (ln A_T = 2149)", extreme, 265.);
+  run("extreme WLF constants, 600 K (ln A_T = -789)", extreme, 600.);
 
   // The values quoted in the issue.
   const auto          law_ptr = make_law();
