@@ -438,9 +438,8 @@ namespace pbx
                         " K, C2 = " + to_string(parameters.C2) +
                         " K; the shift factor is singular at T0 - C2)."));
         }
-      const double dT = temperature - parameters.reference_temperature;
-      return std::exp(-std::log(10.) * parameters.C1 * dT /
-                      (parameters.C2 + dT));
+      return std::exp(
+        -minus_log_shift(temperature - parameters.reference_temperature));
     }
 
 
@@ -543,9 +542,8 @@ namespace pbx
       const Lanes zero = Lanes{}, one = zero + 1.;
       const Lanes dT =
         load_lanes(temperature) - parameters.reference_temperature;
-      const Lanes exponent =
-        std::log(10.) * parameters.C1 * dT / (parameters.C2 + dT);
-      bool in_range = true;
+      const Lanes exponent = minus_log_shift(dT);
+      bool        in_range = true;
       for (unsigned int l = 0; l < lanes; ++l)
         in_range = in_range && std::abs(exponent[l]) <= 700.;
       Lanes reduced;

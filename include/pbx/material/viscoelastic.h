@@ -4,6 +4,7 @@
 #include <pbx/base/lanes.h>
 #include <pbx/material/bulk_law.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -272,6 +273,18 @@ namespace pbx
       }
 
     private:
+      /**
+       * -ln A_T = ln(10) C1 dT / (C2 + dT) at dT = T - T0 (K), for one
+       * temperature (V = double) or a block's (V = Lanes): the one formula
+       * of shift_factor() and of the step coefficients.
+       */
+      template <typename V>
+      V
+      minus_log_shift(const V dT) const
+      {
+        return std::log(10.) * parameters.C1 * dT / (parameters.C2 + dT);
+      }
+
       /**
        * Step coefficients of the cells of a block at their temperatures
        * @p temperature (one per lane) for @p time_step into the block's
