@@ -51,13 +51,16 @@ namespace pbx
 
       /**
        * The forces of a block of faces as if each had both pairs on the
-       * elastic branch of the law, computed in SIMD lanes by the operations
-       * of FaceFrame and BilinearLaw::traction(), and which faces really
-       * do and are neither short nor turned over: add_forces() adds those
-       * from here (unless a damaged pair crosses Delta_n = 0 or has an
-       * excess traction left) and evaluates the others one by one.
+       * elastic branch of the law or softening (in blocks with a damaged
+       * pair; in the others on the elastic branch only), computed in SIMD
+       * lanes by the operations of FaceFrame and BilinearLaw::traction(),
+       * with the states they leave, and which faces really do and are
+       * neither short nor turned over: add_forces() adds those from here
+       * (unless a damaged pair crosses Delta_n = 0 or has an excess traction
+       * left) and evaluates the others one by one: pairs that fail, cross
+       * or turn over, and short faces.
        */
-      struct ElasticBlock
+      struct FaceBlock
       {
         alignas(64) double fx[2][block_size];
         alignas(64) double fy[2][block_size];
@@ -65,8 +68,12 @@ namespace pbx
         alignas(64) double gy[block_size];
         alignas(64) double dn[2][block_size];
         alignas(64) double recoverable[2][block_size];
-        /** 1 for a face on the elastic branch, 0 for the others. */
-        alignas(64) unsigned char elastic[block_size];
+        /** The states the pairs leave (blocks with a damaged pair only: a
+         * pair may soften there). */
+        alignas(64) double new_state[2][block_size];
+        /** 1 for a face whose pairs are on the elastic branch or soften
+         * (and may be added from here), 0 for the others. */
+        alignas(64) unsigned char settled[block_size];
         /** 1 for a face with a damaged pair that has not failed. */
         alignas(64) unsigned char damaged[block_size];
         /** 1 for a failed pair held in compression, not being released:
@@ -139,9 +146,10 @@ namespace pbx
                   previous[p][i]  = previous_dn[k];
                   no_excess[p][i] = excess_traction[k] == 0;
                 }
-          // Blocks without a damaged pair in lanes that need no division;
-          // blocks with every pair undamaged without the checks of
-          // crossings.
+          // Blocks with a damaged pair in lanes where pairs may soften;
+          // the others in lanes of the elastic branch that need no
+          // division, and those with every pair undamaged without the
+          // checks of crossings.
           if (any_damaged)
             evaluate_lanes<false, true>(mesh, ranges, turned_over, first, n);
           else if (beyond)
@@ -219,20 +227,29 @@ namespace pbx
                 const double dn = jx * nx + jy * ny;
                 const double dt = jx * tx + jy * ty;
                 double       tn, tt;
-                const bool   elastic =
-                  BilinearLaw::elastic_traction<undamaged>(r,
+                bool         on_branch;
+                if constexpr (undamaged)
+                  on_branch = BilinearLaw::undamaged_traction(r,
+                                                              state[p][i],
+                                                              dn,
+                                                              dt,
+                                                              tn,
+                                                              tt);
+                else
+                  on_branch = BilinearLaw::branch_traction(r,
                                                            state[p][i],
                                                            dn,
                                                            dt,
                                                            tn,
-                                                           tt);
+                                                           tt,
+                                                           new_state[p][i]);
                 if (crossings)
                   {
                     // a failed pair held in compression: K0 continued
                     const bool compression = held_failed[p][i] != 0;
                     tn   = compression ? r.k0 * std::min(dn, 0.) : tn;
                     tt   = compression ? 0. : tt;
-                    fast = fast & (elastic | compression);
+                    fast = fast & (on_branch | compression);
                     // no crossing of Delta_n = 0 by a damaged or failed
                     // pair, no excess left (an undamaged pair has none)
                     fast = fast & (no_excess[p][i] != 0) &
@@ -240,7 +257,7 @@ namespace pbx
                             ((previous[p][i] < 0) == (dn < 0)));
                   }
                 else
-                  fast = fast & elastic;
+                  fast = fast & on_branch;
                 // FaceFrame::add_pair_force()
                 fx[p][i] = w * (tn * nx + tt * tx);
                 fy[p][i] = w * (tn * ny + tt * ty);
@@ -253,7 +270,7 @@ namespace pbx
               // FaceFrame::add_moment()
               gx[i]      = 0.5 * moment * inv_length * nx;
               gy[i]      = 0.5 * moment * inv_length * ny;
-              elastic[i] = fast;
+              settled[i] = fast;
             }
         }
       };
@@ -273,16 +290,16 @@ namespace pbx
       BilinearLaw::ElasticRange ranges[n_interface_types];
       for (unsigned int t = 0; t < n_interface_types; ++t)
         ranges[t] = laws.law(t).elastic_range();
-      static_assert(held == 0, "ElasticBlock::evaluate() reads held as 0");
+      static_assert(held == 0, "FaceBlock::evaluate() reads held as 0");
       const bool prefetch =
         mesh.cell_dofs.size() + mesh.ghost_cell_dofs.size() >=
         prefetch_from_dofs;
-      ElasticBlock block;
+      FaceBlock block;
       for (unsigned int first = 0; first < n_faces; first += block_size)
         {
           const unsigned int n_block = std::min(block_size, n_faces - first);
           if (one_by_one)
-            std::fill(block.elastic, block.elastic + n_block, 0);
+            std::fill(block.settled, block.settled + n_block, 0);
           else
             block.evaluate(mesh,
                            ranges,
@@ -307,18 +324,25 @@ namespace pbx
               const unsigned int i = k - first;
               // (A damaged or held failed pair with an excess traction left
               // to work off, or that crosses Delta_n = 0, is the general
-              // path's: ElasticBlock.)
-              const bool settled = block.elastic[i];
+              // path's: FaceBlock.)
+              const bool settled = block.settled[i];
               if (settled)
                 {
                   // What the loop below does for such a face (no excess, no
-                  // crossing, no failure, no short face), with its numbers.
+                  // crossing, no failure, no short face: pairs elastic or
+                  // softening), with its numbers.
                   // Each entry of f is loaded and stored once: the pair
                   // force, then half the moment, added in the order of
                   // FaceFrame::add_pair_force() and add_moment().
                   const unsigned int *d  = &mesh.face_dofs[8 * k];
                   previous_dn[2 * k]     = block.dn[0][i];
                   previous_dn[2 * k + 1] = block.dn[1][i];
+                  if (block.any_damaged)
+                    {
+                      // (a pair may have softened)
+                      lambda_max[2 * k]     = block.new_state[0][i];
+                      lambda_max[2 * k + 1] = block.new_state[1][i];
+                    }
                   if (with_energy)
                     {
                       e.recoverable += block.recoverable[0][i];

@@ -8,11 +8,13 @@
 // evaluations of a growing random displacement: undamaged and damaged
 // faces on the elastic branch, faces that soften, fail, cross Delta_n = 0
 // damaged, collapse (short faces) or turn over. One copy of the faces goes
-// through the blocks, the other face by face; after every evaluation the
+// through the blocks (which add faces whose pairs are on the elastic branch
+// and, in blocks with a damaged pair, faces whose pairs soften), the other
+// face by face; after every evaluation the
 // forces (added to nonzero forces), the states, the new failures and the
 // energies must be the same to the bit. The test fails when the blocks
 // take a face the general path must evaluate: a short face (its moment is
-// watched), a pair off the elastic branch, a damaged pair that crosses
+// watched), a pair that fails, a damaged pair that crosses
 // Delta_n = 0 or has an excess traction left to work off. The same again
 // with failed pairs held in compression (hold_failed_pairs(), contact on):
 // held failed pairs go through the blocks too (T_n = K0 min(Delta_n, 0)),

@@ -187,81 +187,97 @@ main()
           "shear under compression softens with lambda = |dt/dtc|");
   }
   // The elastic shortcut against the law written with lambda: separations
-  // within a few rounding errors of lambda = eta, undamaged and damaged,
-  // in tension (lambda = |(a, b)|) and in compression (lambda = |b|).
+  // within a few rounding errors of lambda = eta (undamaged and damaged),
+  // of a lambda halfway to failure and of lambda = 1, in tension
+  // (lambda = |(a, b)|) and in compression (lambda = |b|).
   {
     unsigned int n_samples = 0, n_differ = 0, n_elastic = 0;
     unsigned int n_inside = 0, n_inside_differ = 0, n_inside_wrong = 0;
+    unsigned int n_softening = 0, n_inside_undamaged = 0;
     for (const double eta : {p.eta0, 0.3, 0.77})
       for (unsigned int k = 0; k < 64; ++k)
         {
           const double angle = 2 * M_PI * (k + 0.37) / 64;
-          for (int ulps = -60; ulps <= 60; ++ulps)
-            {
-              const double scale = eta * (1 + ulps * 0.5e-16);
-              const double dn =
-                scale * std::cos(angle) * p.critical_normal_separation;
-              const double dt =
-                scale * std::sin(angle) * p.critical_tangential_separation;
-              double lm_law = eta, lm_ref = eta, tn, tt, tn_ref, tt_ref;
-              law.traction(dn, dt, lm_law, tn, tt);
-              reference_traction(p, dn, dt, lm_ref, tn_ref, tt_ref);
-              ++n_samples;
-              n_elastic += lm_ref == eta;
-              n_differ += !(tn == tn_ref && tt == tt_ref && lm_law == lm_ref);
-              // The elastic tractions of the face loop's SIMD blocks: where
-              // they claim the elastic branch, traction()'s.
-              const double lm = eta;
-              double       tn_e, tt_e;
-              const bool   inside =
-                BilinearLaw::elastic_traction(law.elastic_range(),
-                                              lm,
-                                              dn,
-                                              dt,
-                                              tn_e,
-                                              tt_e);
-              n_inside += inside;
-              n_inside_differ +=
-                inside && !(tn_e == tn && tt_e == tt && lm_law == eta);
-              n_inside_wrong += inside && lm_ref != eta;
-              // and its variant for undamaged pairs: the same where the
-              // pair is undamaged, never inside where it is damaged
-              double     tn_u, tt_u;
-              const bool inside_undamaged =
-                BilinearLaw::elastic_traction<true>(law.elastic_range(),
-                                                    lm,
-                                                    dn,
-                                                    dt,
-                                                    tn_u,
-                                                    tt_u);
-              n_inside_differ += eta == p.eta0 ?
-                                   inside_undamaged != inside ||
-                                     (inside && !(tn_u == tn && tt_u == tt)) :
-                                   inside_undamaged;
-            }
+          for (const double target : {eta, 0.5 * (eta + 1), 1.})
+            for (int ulps = -60; ulps <= 60; ++ulps)
+              {
+                const double scale = target * (1 + ulps * 0.5e-16);
+                const double dn =
+                  scale * std::cos(angle) * p.critical_normal_separation;
+                const double dt =
+                  scale * std::sin(angle) * p.critical_tangential_separation;
+                double lm_law = eta, lm_ref = eta, tn, tt, tn_ref, tt_ref;
+                law.traction(dn, dt, lm_law, tn, tt);
+                reference_traction(p, dn, dt, lm_ref, tn_ref, tt_ref);
+                ++n_samples;
+                n_elastic += lm_ref == eta;
+                n_differ += !(tn == tn_ref && tt == tt_ref && lm_law == lm_ref);
+                // The tractions of the face loop's SIMD blocks: where they
+                // claim the elastic branch or softening, traction()'s, with
+                // its state.
+                double     tn_e, tt_e, lm_e;
+                const bool inside =
+                  BilinearLaw::branch_traction(law.elastic_range(),
+                                               eta,
+                                               dn,
+                                               dt,
+                                               tn_e,
+                                               tt_e,
+                                               lm_e);
+                n_inside += inside;
+                n_softening += inside && lm_law != eta;
+                n_inside_differ +=
+                  inside && !(tn_e == tn && tt_e == tt && lm_e == lm_law);
+                n_inside_wrong += inside && lm_law >= 1.;
+                // and the variant for undamaged pairs: where it claims the
+                // elastic branch, the pair is undamaged and stays so, with
+                // traction()'s tractions
+                double     tn_u, tt_u;
+                const bool inside_undamaged =
+                  BilinearLaw::undamaged_traction(law.elastic_range(),
+                                                  eta,
+                                                  dn,
+                                                  dt,
+                                                  tn_u,
+                                                  tt_u);
+                n_inside_undamaged += inside_undamaged;
+                n_inside_differ +=
+                  inside_undamaged &&
+                  !(eta == p.eta0 && lm_law == eta && tn_u == tn && tt_u == tt);
+              }
         }
     std::cout << "elastic shortcut: " << n_samples << " separations near "
-              << "lambda = eta, " << n_elastic << " elastic, " << n_differ
+              << "lambda = eta, (eta + 1) / 2 and 1, " << n_elastic
+              << " elastic, " << n_differ
               << " differ from the law written with lambda\n";
     check(n_differ == 0 && n_elastic > 0 && n_elastic < n_samples,
           "the elastic shortcut is the law to the bit, on both sides of "
           "lambda = eta");
-    std::cout << "elastic_traction(): " << n_inside << " of " << n_samples
-              << " inside the elastic branch, " << n_inside_differ
-              << " differ from the law, " << n_inside_wrong
-              << " where the law damages\n";
-    double     tn_f, tt_f;
+    std::cout << "branch_traction(): " << n_inside << " of " << n_samples
+              << " on the elastic branch or softening (" << n_softening
+              << " softening), " << n_inside_differ << " differ from the law, "
+              << n_inside_wrong << " where the law fails; "
+              << "undamaged_traction(): " << n_inside_undamaged
+              << " on the elastic branch\n";
+    double tn_f, tt_f, lm_f;
+    // a failed pair, pulled apart beyond lambda = 1: not inside, and its
+    // state stays
     const bool failed_inside =
-      BilinearLaw::elastic_traction(law.elastic_range(),
-                                    1.,
-                                    1e-12,
-                                    1e-12,
-                                    tn_f,
-                                    tt_f);
-    check(n_inside_differ == 0 && n_inside_wrong == 0 && n_inside > 0 &&
-            n_inside < n_samples && !failed_inside,
-          "elastic_traction() is the law to the bit where it claims the "
-          "elastic branch");
+      BilinearLaw::branch_traction(law.elastic_range(),
+                                   1.,
+                                   2 * p.critical_normal_separation,
+                                   0.,
+                                   tn_f,
+                                   tt_f,
+                                   lm_f);
+    check(n_inside_differ == 0 && n_inside_wrong == 0 && n_softening > 0 &&
+            n_inside > n_softening && n_inside < n_samples &&
+            n_inside_undamaged > 0 &&
+            n_inside_undamaged < n_inside - n_softening && !failed_inside &&
+            lm_f == 1.,
+          "branch_traction() and undamaged_traction() are the law to the "
+          "bit, tractions and state, where they claim the elastic branch (or "
+          "softening); never where the law fails");
   }
   return pbx_tests::exit_code();
 }

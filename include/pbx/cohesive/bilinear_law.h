@@ -155,7 +155,7 @@ namespace pbx
 
       /**
        * The constants of the law's elastic branch, for loops that evaluate
-       * many pairs side by side (elastic_traction()).
+       * many pairs side by side (undamaged_traction(), branch_traction()).
        */
       struct ElasticRange
       {
@@ -182,35 +182,70 @@ namespace pbx
 
       /**
        * The tractions (@p tn, @p tt) (Pa) of traction() at separation
-       * (@p dn, @p dt) (m) for state @p lambda_max, and whether the pair is
-       * inside its elastic branch by more than round-off (not failed,
-       * lambda below eta): where it is, the tractions are traction()'s to
-       * the bit, by the same operations, and the state does not change.
-       * Without branches, so that a loop over pairs can run in SIMD lanes.
-       * With @p undamaged, only a pair with lambda_max <= eta0 counts as
-       * inside, and no division is needed.
+       * (@p dn, @p dt) (m) for a pair that has not been damaged
+       * (@p lambda_max <= eta0), and whether it is inside its elastic branch
+       * by more than round-off: where it is, the tractions are traction()'s
+       * to the bit, by the same operations, and the state does not change.
+       * Without branches or divisions, so that a loop over pairs can run in
+       * SIMD lanes. A damaged pair is never inside (branch_traction()).
        */
-      template <bool undamaged = false>
       static inline bool
-      elastic_traction(const ElasticRange &r,
-                       const double        lambda_max,
-                       const double        dn,
-                       const double        dt,
-                       double             &tn,
-                       double             &tt)
+      undamaged_traction(const ElasticRange &r,
+                         const double        lambda_max,
+                         const double        dn,
+                         const double        dt,
+                         double             &tn,
+                         double             &tt)
       {
         const double a  = dn * r.inv_dnc;
         const double b  = dt * r.inv_dtc;
         const double s2 = dn >= 0 ? a * a + b * b : b * b;
-        const double eta =
-          undamaged || !(lambda_max > r.eta0) ? r.eta0 : lambda_max;
+        tn              = dn >= 0 ? r.undamaged_secant * a : r.k0 * dn;
+        tt              = r.undamaged_secant * r.dnc_over_dtc * b;
+        return (s2 < r.eta0 * r.eta0 * inside_by_round_off) &
+               (lambda_max <= r.eta0);
+      }
+
+      /**
+       * traction() without branches, so that a loop over pairs can run in
+       * SIMD lanes, for a pair on the elastic branch or softening: the
+       * tractions (@p tn, @p tt) (Pa) at separation (@p dn, @p dt) (m) for
+       * state @p lambda_max, the state traction() leaves
+       * (@p new_lambda_max; a failed pair keeps its own), and whether the
+       * pair is on one of those branches (not failed, and not failing at
+       * this separation). Where it is, tractions and state are traction()'s
+       * to the bit, by the same operations; elsewhere the tractions mean
+       * nothing.
+       */
+      static inline bool
+      branch_traction(const ElasticRange &r,
+                      const double        lambda_max,
+                      const double        dn,
+                      const double        dt,
+                      double             &tn,
+                      double             &tt,
+                      double             &new_lambda_max)
+      {
+        const double a   = dn * r.inv_dnc;
+        const double b   = dt * r.inv_dtc;
+        const double s2  = dn >= 0 ? a * a + b * b : b * b;
+        const double eta = lambda_max > r.eta0 ? lambda_max : r.eta0;
+        // traction()'s lambda where it is not 0 by the round-off test; there
+        // the branch is the elastic one either way
+        const double lambda = dn >= 0 ? std::sqrt(s2) : std::abs(b);
+        const bool   elastic =
+          (s2 < eta * eta * inside_by_round_off) | (lambda <= eta);
+        // sigma / lambda at eta on the elastic branch and at lambda on
+        // softening, each by traction()'s expression (and at eta = eta0
+        // that of undamaged_secant)
+        const double x = elastic ? eta : lambda;
         const double sigma_over_lambda =
-          undamaged ? r.undamaged_secant :
-                      r.maximum_traction * (1. - eta) / (eta * (1. - r.eta0));
-        tn = dn >= 0 ? sigma_over_lambda * a : r.k0 * dn;
-        tt = sigma_over_lambda * r.dnc_over_dtc * b;
-        return (s2 < eta * eta * inside_by_round_off) & (lambda_max < 1.) &
-               (!undamaged | (lambda_max <= r.eta0));
+          r.maximum_traction * (1. - x) / (x * (1. - r.eta0));
+        // (a failed pair's state stays, as in traction())
+        new_lambda_max = elastic | !(lambda_max < 1.) ? lambda_max : lambda;
+        tn             = dn >= 0 ? sigma_over_lambda * a : r.k0 * dn;
+        tt             = sigma_over_lambda * r.dnc_over_dtc * b;
+        return (lambda_max < 1.) & (elastic | (lambda < 1.));
       }
 
       /** Dissipated energy per unit area for a state lambda_max (J/m^2). */
