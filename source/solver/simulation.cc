@@ -97,8 +97,10 @@ namespace pbx
                         dealii::Patterns::Double(0),
                         "A run whose end time needs more steps than this is "
                         "refused before it starts (a time step typed too "
-                        "small would run for days); 0: no limit. Raise it "
-                        "to insist (number of steps).");
+                        "small would run for days), and so is one whose "
+                        "heat conduction would need more sub-steps (a "
+                        "conductivity typed too large); 0: no limit. Raise "
+                        "it to insist (number of steps).");
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
@@ -330,6 +332,29 @@ namespace pbx
                       {{phases[0].density, phases[1].density}},
                       {{phases[0].specific_heat, phases[1].specific_heat}},
                       loading.initial_temperature);
+          if (heat_parameters.mode == Heat::Mode::conduction)
+            {
+              // Conduction is sub-cycled below its own stable step: a
+              // conductivity far too large (or a heat capacity far too
+              // small) would make that step vanish and the run never end.
+              const double       tau        = heat->stable_time_step();
+              const double       n_substeps = std::ceil(end_time / tau);
+              std::ostringstream s;
+              s << "Heat: conduction is stable only in sub-steps of " << tau
+                << " s here (from the conductivities, "
+                << heat_parameters.conductivity[0] << " and "
+                << heat_parameters.conductivity[1]
+                << " W/(m K) for binder and grains, their densities and "
+                   "specific heats and the element size), so Time/End time = "
+                << end_time << " s takes about " << n_substeps
+                << " sub-steps, more than Time/Maximum steps = "
+                << maximum_steps
+                << ". Check the conductivities' units (W/(m K)) and the "
+                   "specific heats' (J/(kg K)), set Heat/Mode = adiabatic, "
+                   "or raise Time/Maximum steps to insist.";
+              AssertThrow(maximum_steps == 0 || n_substeps <= maximum_steps,
+                          dealii::ExcMessage(s.str()));
+            }
         }
 
       mesh.compute_masses({{phases[0].density, phases[1].density}},

@@ -5,9 +5,10 @@
 // bound), a phase's law refusing its moduli (the phase named), an initial
 // temperature at the binder's WLF limit, an output folder that is a file or
 // lies inside one, and a step so small that the run would take days
-// (Time/Maximum steps). Each error is caught and its message checked, so a
-// crash or a run that goes ahead fails the test. On two processes every
-// process must refuse alike: one that went on would wait for the other in
+// (Time/Maximum steps), or a conductivity so large that conduction's
+// sub-steps would (the same limit). Each error is caught and its message
+// checked, so a crash or a run that goes ahead fails the test. On two processes
+// every process must refuse alike: one that went on would wait for the other in
 // the set-up and the test would hang.
 
 #include <pbx/base/parameter_file.h>
@@ -91,7 +92,16 @@ main(int argc, char **argv)
      "subsection Microstructure\n set Type = uniform\nend\n"
      "subsection Time\n set Time step = 1e-15\nend\n"
      "subsection Output\n set Test mode = true\nend\n",
-     {"takes about 4e+09 steps", "Time/Maximum steps = 1e+07"}}};
+     {"takes about 4e+09 steps", "Time/Maximum steps = 1e+07"}},
+    {"a conductivity so large that conduction would never end",
+     "subsection Geometry\n set Side length = 0.3e-3\n"
+     " set Element size = 30e-6\nend\n"
+     "subsection Microstructure\n set Type = uniform\nend\n"
+     "subsection Heat\n set Grain conductivity = 1e30\nend\n"
+     "subsection Output\n set Test mode = true\nend\n",
+     {"Heat: conduction is stable only in sub-steps of",
+      "0.14 and 1e+30 W/(m K)",
+      "more than Time/Maximum steps = 1e+07"}}};
   std::ofstream("a_file") << "not a folder\n";
   for (const Case &c : cases)
     {
