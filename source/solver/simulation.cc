@@ -114,12 +114,14 @@ namespace pbx
                         "1e-8",
                         dealii::Patterns::Double(0),
                         "Time between rows of stress_strain.csv and "
-                        "energy.csv. Units: s.");
+                        "energy.csv (one below the time step: a row at "
+                        "every step). Units: s.");
       prm.declare_entry("Field interval",
                         "5e-7",
                         dealii::Patterns::Double(0),
                         "Time between VTU field outputs (0: only the first "
-                        "and the last). Units: s.");
+                        "and the last; one below the time step: an output "
+                        "at every step). Units: s.");
       prm.declare_entry(
         "Checkpoint interval",
         "0",

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <unistd.h>
 
@@ -36,6 +37,32 @@ namespace pbx
         interrupt_requested = signal;
       }
 
+      /**
+       * Moves an output time @p next (s) past @p t (s) in steps of
+       * @p interval (s). Within a thousand intervals one by one, as the
+       * output times have always been accumulated; farther (an interval
+       * far below the time step) it jumps to within one interval of @p t
+       * first, and an interval below the resolution of the time (or 0)
+       * moves it just past @p t: then every step writes. (Adding the
+       * interval one by one, an interval of 1e-30 s never got there.)
+       */
+      void
+      advance_output_time(double &next, const double interval, const double t)
+      {
+        const double infinity = std::numeric_limits<double>::infinity();
+        if (!(interval > 0))
+          {
+            next = std::nextafter(t, infinity); // every step
+            return;
+          }
+        if (next + 1000 * interval <= t)
+          next += interval * std::floor((t - next) / interval);
+        while (next <= t)
+          {
+            const double later = next + interval;
+            next = later > next ? later : std::nextafter(t, infinity);
+          }
+      }
     } // namespace
 
 
@@ -464,14 +491,16 @@ namespace pbx
               if (history_due)
                 {
                   output_history_row();
-                  while (schedule.next_history <= t_new + tolerance)
-                    schedule.next_history += history_interval;
+                  advance_output_time(schedule.next_history,
+                                      history_interval,
+                                      t_new + tolerance);
                 }
               if (t_new >= schedule.next_field - tolerance)
                 {
                   output_fields();
-                  while (schedule.next_field <= t_new + tolerance)
-                    schedule.next_field += field_interval;
+                  advance_output_time(schedule.next_field,
+                                      field_interval,
+                                      t_new + tolerance);
                 }
               const double elapsed = wall_clock() - loop_start_wall;
               if (progress && elapsed >= next_progress)
@@ -496,8 +525,9 @@ namespace pbx
               bool checkpoint_due =
                 t_new >= schedule.next_checkpoint - tolerance;
               if (checkpoint_due)
-                while (schedule.next_checkpoint <= t_new + tolerance)
-                  schedule.next_checkpoint += checkpoint_interval;
+                advance_output_time(schedule.next_checkpoint,
+                                    checkpoint_interval,
+                                    t_new + tolerance);
               if (stepping.step_number() % 64 == 0)
                 {
                   // One reduction for the signals and the wall clock.

@@ -1,12 +1,15 @@
 // The postprocessors: the registry (every name with a description), the
 // selection Output/Postprocessors (only the selected outputs are written,
-// an unknown name is refused), and the figures of the stress-strain curve
-// against a curve whose peak and slope are known exactly.
+// an unknown name is refused), output intervals far below the time step
+// (an output at every step, and the run ends), and the figures of the
+// stress-strain curve against a curve whose peak and slope are known
+// exactly.
 
 #include <pbx/postprocess/curve_analysis.h>
 #include <pbx/postprocess/postprocessor.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "../simulation_helper.h"
@@ -17,14 +20,18 @@ namespace
   /** Run a small uniform specimen for 0.1 us into @p folder, writing what
    * @p selection names. The set-up report is compared; what the run
    * prints is not. */
-  void
-  run_with(const std::string &folder, const std::string &selection)
+  unsigned int
+  run_with(const std::string &folder,
+           const std::string &selection,
+           const std::string &output   = "",
+           const std::string &end_time = "1e-7")
   {
     std::filesystem::remove_all(folder);
     pbx_tests::SimulationFromText s(
-      pbx_tests::small_block("1e-7") + "subsection Output\n set Directory = " +
-      folder + "\n set Postprocessors = " + selection +
-      "\n set Test mode = true\nend\n");
+      pbx_tests::small_block(end_time) +
+      "subsection Output\n set Directory = " + folder +
+      "\n set Postprocessors = " + selection + "\n" + output +
+      " set Test mode = true\nend\n");
     std::ostringstream quiet;
     auto *const        console = std::cout.rdbuf(quiet.rdbuf());
     try
@@ -37,6 +44,29 @@ namespace
         throw;
       }
     std::cout.rdbuf(console);
+    return s->get_history().size() - 1; // the steps (a row at t = 0)
+  }
+
+  /** Lines of a file, or files in a folder whose name begins with
+   * @p prefix. */
+  unsigned int
+  count_lines(const std::string &file)
+  {
+    std::ifstream in(file);
+    std::string   line;
+    unsigned int  n = 0;
+    while (std::getline(in, line))
+      ++n;
+    return n;
+  }
+
+  unsigned int
+  count_files(const std::string &folder, const std::string &prefix)
+  {
+    unsigned int n = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(folder))
+      n += entry.path().filename().string().rfind(prefix, 0) == 0;
+    return n;
   }
 
   bool
@@ -126,6 +156,33 @@ main(int argc, char **argv)
           "summary, fields: summary.txt and the fields written");
     check(!exists(b, "stress_strain.csv") && !exists(b, "cracks.pvd"),
           "summary, fields: no history files, no cracks");
+  }
+
+  // Output intervals far below the time step: a row or a field output at
+  // every step, and the run ends (adding such an interval to the next
+  // output time one by one never got past the time).
+  {
+    const std::string f = "schedule";
+    for (const std::string history : {"1e-30", "1e-18"})
+      {
+        const unsigned int steps =
+          run_with(f,
+                   "history",
+                   " set History interval = " + history + "\n",
+                   "1e-8");
+        // the header, the row at t = 0 and one per step
+        check(steps > 10 && count_lines(f + "/stress_strain.csv") == steps + 2,
+              "History interval = " + history + ": a row at every step");
+      }
+    const unsigned int steps =
+      run_with(f,
+               "fields",
+               " set Field interval = 1e-30\n set Checkpoint interval = "
+               "1e-30\n set History interval = 1e-30\n",
+               "1e-8");
+    check(steps > 10 && count_files(f, "solution_") == 2 * (steps + 1),
+          "Field and Checkpoint interval = 1e-30: fields at every step, "
+          "and the run ends");
   }
 
   // An unknown name is refused when the file is read.
