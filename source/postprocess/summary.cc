@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <sys/resource.h>
@@ -139,7 +140,10 @@ namespace pbx
           std::ostringstream s;
           s << "peak_stress: " << curve.peak.stress << "\n"
             << "strain_at_peak: " << curve.peak.strain << "\n"
-            << "prepeak_slope: " << curve.prepeak_slope << "\n"
+            << "prepeak_slope: "
+            << (std::isnan(curve.prepeak_slope) ? std::string("n/a") :
+                                                  format(curve.prepeak_slope))
+            << "\n"
             << "peak_inside_run: " << (curve.peak_inside ? "yes" : "no") << "\n"
             << "friction_onset_strain: "
             << (friction_onset_strain < 0 ? std::string("none") :

@@ -122,6 +122,19 @@ main(int argc, char **argv)
           "pre-peak slope exact on a linear rise",
           std::to_string(figures.prepeak_slope));
     check(figures.peak_inside, "the stress falls after the peak: inside");
+    // The same curve in tension (a specimen pulled apart): the peak of
+    // tension, the same slope.
+    std::vector<P::HistoryPoint> tension = curve;
+    for (auto &p : tension)
+      {
+        p.strain = -p.strain;
+        p.stress = -p.stress;
+      }
+    const P::CurveFigures pulled = P::analyse_curve(tension);
+    check(pulled.peak.strain == -0.05 && pulled.peak.stress == -E * 0.05 &&
+            pbx_tests::relative_error(pulled.prepeak_slope, E) < 1e-12 &&
+            pulled.peak_inside,
+          "in tension: the peak of tension, the same slope, inside");
     curve.resize(51); // the rising branch alone
     check(!P::analyse_curve(curve).peak_inside,
           "a curve that ends on its largest stress: peak not inside");
