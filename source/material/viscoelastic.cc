@@ -430,7 +430,7 @@ namespace pbx
         {
           AssertThrow(false,
                       dealii::ExcMessage(
-                        "Bulk law " + law_name + ": binder temperature " +
+                        "Bulk law " + law_name + ": temperature " +
                         to_string(temperature) +
                         " K is at or below the WLF limit T0 - C2 + 10 K = " +
                         to_string(lowest_temperature()) + " K (T0 = " +

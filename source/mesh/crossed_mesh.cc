@@ -48,9 +48,10 @@ namespace pbx
       element_size = prm.get_double("Element size");
       group_size   = prm.get_integer("Set-up group size");
       prm.leave_subsection();
-      AssertThrow(side_length > 0 && element_size > 0,
-                  dealii::ExcMessage(
-                    "Geometry: Side length and Element size must be > 0."));
+      AssertThrow(side_length > 0,
+                  dealii::ExcMessage("Geometry/Side length must be > 0 (m)."));
+      AssertThrow(element_size > 0,
+                  dealii::ExcMessage("Geometry/Element size must be > 0 (m)."));
       const double       ratio = side_length / element_size;
       std::ostringstream s;
       s << "Geometry: Side length / Element size = " << ratio

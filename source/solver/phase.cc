@@ -39,10 +39,13 @@ namespace pbx
       prm.enter_subsection(phase_name);
       density       = prm.get_double("Density");
       specific_heat = prm.get_double("Specific heat");
-      AssertThrow(density > 0 && specific_heat > 0,
+      AssertThrow(density > 0,
                   dealii::ExcMessage(phase_name +
-                                     ": Density and Specific heat must be "
-                                     "positive."));
+                                     "/Density must be positive (kg/m^3)."));
+      AssertThrow(specific_heat > 0,
+                  dealii::ExcMessage(
+                    phase_name +
+                    "/Specific heat must be positive (J/(kg K))."));
       const std::string law_name = prm.get("Bulk law");
       try
         {

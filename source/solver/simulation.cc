@@ -180,7 +180,7 @@ namespace pbx
           {
             std::ostringstream s;
             s << "Loading/Initial temperature = " << loading.initial_temperature
-              << " K: " << message_of(e);
+              << " K: " << phase.name << ": " << message_of(e);
             AssertThrow(false, dealii::ExcMessage(s.str()));
           }
       cohesive = std::make_unique<Cohesive::CohesiveLaws>(prm);

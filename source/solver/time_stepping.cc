@@ -72,11 +72,25 @@ namespace pbx
       {
         const double       n_estimated = std::ceil(end_time / dt * (1 - 1e-12));
         std::ostringstream s;
-        s << "Time/Time step = " << dt << " s: Time/End time = " << end_time
-          << " s takes about " << n_estimated
-          << " steps, more than Time/Maximum steps = " << maximum_steps
-          << ". Use a larger step or 'auto', or raise Time/Maximum steps to "
-             "insist.";
+        if (requested == "auto")
+          // The step is the mesh's own: what makes it small is a material.
+          s << "Time/End time = " << end_time << " s takes about "
+            << n_estimated << " steps of " << dt
+            << " s, more than Time/Maximum steps = " << maximum_steps
+            << ". The step is the stable one of this mesh, "
+            << stable_step.combined << " s (bulk limit " << stable_step.bulk
+            << " s, cohesive limit " << stable_step.cohesive
+            << " s), times Time/Safety factor: check the moduli and "
+               "densities of the phases (bulk) or the cohesive laws' "
+               "stiffness, which Maximum traction, Eta0 and the critical "
+               "separations set (cohesive; doc/theory.md), or raise "
+               "Time/Maximum steps to insist.";
+        else
+          s << "Time/Time step = " << dt << " s: Time/End time = " << end_time
+            << " s takes about " << n_estimated
+            << " steps, more than Time/Maximum steps = " << maximum_steps
+            << ". Use a larger step or 'auto', or raise Time/Maximum steps to "
+               "insist.";
         AssertThrow(maximum_steps == 0 || n_estimated <= maximum_steps,
                     dealii::ExcMessage(s.str()));
       }

@@ -1,15 +1,17 @@
 // Bad input stops before anything is computed, with a message that names
 // the entry: an unknown entry (a misspelt name), a negative element size, an
 // element size above half the side (with a size that would do), an unknown
-// bulk law, a time step above the stable bound (refused with the
-// bound), a phase's law refusing its moduli (the phase named), an initial
-// temperature at the binder's WLF limit, an output folder that is a file or
-// lies inside one, and a step so small that the run would take days
-// (Time/Maximum steps), or a conductivity so large that conduction's
-// sub-steps would (the same limit). Each error is caught and its message
-// checked, so a crash or a run that goes ahead fails the test. On two processes
-// every process must refuse alike: one that went on would wait for the other in
-// the set-up and the test would hang.
+// bulk law, a time step above the stable bound (refused with the bound), a
+// phase's law refusing its moduli (the phase named), an initial temperature
+// at the binder's WLF limit, an output folder that is a file or lies inside
+// one, a step so small that the run would take days (Time/Maximum steps;
+// with an auto step, what sets the step), a zero element size or specific
+// heat (that entry named, not its neighbour), and a conductivity so large
+// that conduction's sub-steps would take days (the same limit). Each error
+// is caught and its message checked, so a crash or a run that goes ahead
+// fails the test. On two processes every process must refuse alike: one
+// that went on would wait for the other in the set-up and the test would
+// hang.
 
 #include <pbx/base/parameter_file.h>
 
@@ -93,6 +95,23 @@ main(int argc, char **argv)
      "subsection Time\n set Time step = 1e-15\nend\n"
      "subsection Output\n set Test mode = true\nend\n",
      {"takes about 4e+09 steps", "Time/Maximum steps = 1e+07"}},
+    {"an element size of 0",
+     "subsection Geometry\n set Element size = 0\nend\n",
+     {"Geometry/Element size must be > 0"}},
+    {"a specific heat of 0",
+     "subsection Binder\n set Specific heat = 0\nend\n",
+     {"Binder/Specific heat must be positive"}},
+    {"an auto step that would take days (a stiff cohesive law)",
+     "subsection Geometry\n set Side length = 0.3e-3\n"
+     " set Element size = 30e-6\nend\n"
+     "subsection Microstructure\n set Type = uniform\nend\n"
+     "subsection Cohesive law\n subsection Grain\n"
+     "  set Critical normal separation = 1e30\n end\nend\n"
+     "subsection Output\n set Test mode = true\nend\n",
+     {"Time/End time = 4e-06 s takes about",
+      "more than Time/Maximum steps = 1e+07",
+      "The step is the stable one of this mesh",
+      "cohesive laws' stiffness"}},
     {"a conductivity so large that conduction would never end",
      "subsection Geometry\n set Side length = 0.3e-3\n"
      " set Element size = 30e-6\nend\n"

@@ -95,7 +95,8 @@ main()
     {
       const std::string message = try_update(*law, T);
       pbx_tests::check(contains(message, "T0 - C2 + 10 K = 182 K") &&
-                         contains(message, "binder temperature"),
+                         contains(message,
+                                  "Bulk law viscoelastic: temperature"),
                        std::to_string(int(T)) + " K stops with the limit");
     }
   pbx_tests::check(
