@@ -102,11 +102,19 @@ namespace pbx
       safety_factor         = prm.get_double("Safety factor");
       histogram_bin_width   = prm.get_double("Histogram bin width");
       hot_spot_thresholds.clear();
+      const std::string thresholds = prm.get("Hot spot thresholds");
       for (const std::string &s :
-           dealii::Utilities::split_string_list(prm.get("Hot spot thresholds")))
+           dealii::Utilities::split_string_list(thresholds))
         hot_spot_thresholds.push_back(dealii::Utilities::string_to_double(s));
       prm.leave_subsection();
       std::sort(hot_spot_thresholds.begin(), hot_spot_thresholds.end());
+      AssertThrow(std::adjacent_find(hot_spot_thresholds.begin(),
+                                     hot_spot_thresholds.end()) ==
+                    hot_spot_thresholds.end(),
+                  dealii::ExcMessage(
+                    "Heat/Hot spot thresholds = " + thresholds +
+                    ": a temperature given twice (each gives summary.txt "
+                    "lines of its own, K)."));
       AssertThrow(histogram_bin_width > 0,
                   dealii::ExcMessage(
                     "Heat: Histogram bin width must be positive (K)."));

@@ -43,7 +43,10 @@ namespace pbx
       prm.declare_entry("Poisson's ratio",
                         binder ? exact_string(nu_binder) : "0.25",
                         dealii::Patterns::Double(-1, 0.4999),
-                        "Poisson's ratio nu (dimensionless, below 0.5).");
+                        "Poisson's ratio nu, above -1 and at most 0.4999 "
+                        "(the law is compressible; near 0.5 the bulk "
+                        "modulus and the stable step run away). Units: "
+                        "none.");
     }
 
     std::string

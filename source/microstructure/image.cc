@@ -287,7 +287,7 @@ namespace pbx
                     image.pixels.size() ==
                       std::size_t(image.width) * image.height,
                   dealii::ExcMessage(name + ": the image has no pixels."));
-      AssertThrow(target_volume_fraction < 0 ||
+      AssertThrow(target_volume_fraction == -1 ||
                     (target_volume_fraction > 0 && target_volume_fraction < 1),
                   dealii::ExcMessage(
                     name + ": Volume fraction must lie strictly between 0 "

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <sstream>
 
 namespace pbx
 {
@@ -99,6 +100,13 @@ namespace pbx
                                      ">: check that its folder exists and is "
                                      "writable."));
       out << std::setprecision(8);
+      // n/a where nothing was asked for (an image kept as it is, a list of
+      // circles): the request holds NaN there
+      const auto requested = [](const double x) {
+        std::ostringstream s;
+        s << std::setprecision(8) << x;
+        return std::isnan(x) ? std::string("n/a") : s.str();
+      };
       out << "key,value\n"
           << "volume_fraction," << s.volume_fraction << '\n'
           << "grain_count," << s.grain_count << '\n'
@@ -107,9 +115,12 @@ namespace pbx
           << "interior_grain_count," << s.interior_grain_count << '\n'
           << "side_length," << s.side_length << '\n'
           << "element_size," << s.element_size << '\n'
-          << "requested_volume_fraction," << s.request.volume_fraction << '\n'
-          << "requested_diameter_mean," << s.request.diameter_mean << '\n'
-          << "requested_diameter_sd," << s.request.diameter_sd << '\n'
+          << "requested_volume_fraction,"
+          << requested(s.request.volume_fraction) << '\n'
+          << "requested_diameter_mean," << requested(s.request.diameter_mean)
+          << '\n'
+          << "requested_diameter_sd," << requested(s.request.diameter_sd)
+          << '\n'
           << "histogram_bin_width," << s.histogram_bin_width << '\n'
           << "histogram_bins," << s.histogram.size() << '\n';
       for (unsigned int k = 0; k < s.histogram.size(); ++k)

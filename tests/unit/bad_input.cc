@@ -6,7 +6,8 @@
 // at the binder's WLF limit, an output folder that is a file or lies inside
 // one, a step so small that the run would take days (Time/Maximum steps;
 // with an auto step, what sets the step), a zero element size or specific
-// heat (that entry named, not its neighbour), and a conductivity so large
+// heat (that entry named, not its neighbour), a hot-spot threshold given
+// twice, and a conductivity so large
 // that conduction's sub-steps would take days (the same limit). Each error
 // is caught and its message checked, so a crash or a run that goes ahead
 // fails the test. On two processes every process must refuse alike: one
@@ -112,6 +113,9 @@ main(int argc, char **argv)
       "more than Time/Maximum steps = 1e+07",
       "The step is the stable one of this mesh",
       "cohesive laws' stiffness"}},
+    {"a hot-spot threshold given twice",
+     "subsection Heat\n set Hot spot thresholds = 400, 500, 400\nend\n",
+     {"Heat/Hot spot thresholds = 400, 500, 400", "given twice"}},
     {"a conductivity so large that conduction would never end",
      "subsection Geometry\n set Side length = 0.3e-3\n"
      " set Element size = 30e-6\nend\n"

@@ -1,7 +1,8 @@
 // Bad input stops with a message that says what is wrong and what would
 // work: a missing image, a file that is not an image, a corrupt PNG, an
 // image of a single gray value (flat, or one pixel), a threshold that makes
-// every pixel grain or binder, a bad threshold, a volume fraction the shape
+// every pixel grain or binder, a bad threshold, an image volume fraction
+// neither -1 nor in (0, 1), a volume fraction the shape
 // cannot reach, grains too large for the square, a minimum diameter below the
 // element size.
 
@@ -120,6 +121,11 @@ main()
                "image",
                {{"File", "two_grays.png"}, {"Threshold", "0.1"}},
                {"every pixel is grain", "Set Threshold"});
+
+  expect_error("a volume fraction that is neither -1 nor in (0, 1)",
+               "image",
+               {{"File", "two_grays.png"}, {"Volume fraction", "-0.5"}},
+               {"Volume fraction must lie strictly between 0 and 1, or be -1"});
 
   expect_error("bad threshold",
                "image",
