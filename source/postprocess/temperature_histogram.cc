@@ -9,6 +9,7 @@
 
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 
 namespace pbx
 {
@@ -19,6 +20,17 @@ namespace pbx
       class TemperatureHistogram : public Postprocessor
       {
       public:
+        void
+        initialize(const Solver::Simulation &simulation) override
+        {
+          // Asked for, but there is nothing to write: say so, not nothing.
+          if (simulation.get_heat() == nullptr &&
+              dealii::Utilities::MPI::this_mpi_process(
+                simulation.get_mpi_communicator()) == 0)
+            std::cout << "  temperature histogram: not written, Heat/Mode = "
+                         "off (no temperature field)\n";
+        }
+
         void
         fields(const Solver::Simulation &simulation,
                const unsigned int        cycle) override

@@ -1,6 +1,7 @@
 // The postprocessors: the registry (every name with a description), the
 // selection Output/Postprocessors (only the selected outputs are written,
-// an unknown name is refused), output intervals far below the time step
+// an unknown name is refused; the temperature histogram asked for with heat
+// off says that it is not written), output intervals far below the time step
 // (an output at every step, and the run ends), and the figures of the
 // stress-strain curve against a curve whose peak and slope are known
 // exactly.
@@ -17,18 +18,23 @@
 
 namespace
 {
+  /** What the last run_with() printed while it ran. */
+  std::string printed;
+
   /** Run a small uniform specimen for 0.1 us into @p folder, writing what
-   * @p selection names. The set-up report is compared; what the run
-   * prints is not. */
+   * @p selection names, with more entries of Output in @p output and others
+   * in @p other. The set-up report is compared; what the run prints is
+   * not (it is kept in printed). */
   unsigned int
   run_with(const std::string &folder,
            const std::string &selection,
            const std::string &output   = "",
-           const std::string &end_time = "1e-7")
+           const std::string &end_time = "1e-7",
+           const std::string &other    = "")
   {
     std::filesystem::remove_all(folder);
     pbx_tests::SimulationFromText s(
-      pbx_tests::small_block(end_time) +
+      pbx_tests::small_block(end_time) + other +
       "subsection Output\n set Directory = " + folder +
       "\n set Postprocessors = " + selection + "\n" + output +
       " set Test mode = true\nend\n");
@@ -44,6 +50,7 @@ namespace
         throw;
       }
     std::cout.rdbuf(console);
+    printed = quiet.str();
     return s->get_history().size() - 1; // the steps (a row at t = 0)
   }
 
@@ -169,6 +176,18 @@ main(int argc, char **argv)
           "summary, fields: summary.txt and the fields written");
     check(!exists(b, "stress_strain.csv") && !exists(b, "cracks.pvd"),
           "summary, fields: no history files, no cracks");
+
+    // Asked for with heat off: not written, and the run says so.
+    const std::string c = "histogram_heat_off";
+    run_with(c,
+             "temperature histogram",
+             "",
+             "1e-8",
+             "subsection Heat\n set Mode = off\nend\n");
+    check(!exists(c, "temperature_histogram.csv") &&
+            printed.find("temperature histogram: not written, Heat/Mode = "
+                         "off") != std::string::npos,
+          "temperature histogram with heat off: not written, and said");
   }
 
   // Output intervals far below the time step: a row or a field output at
