@@ -339,23 +339,26 @@ namespace pbx
               // Conduction is sub-cycled below its own stable step: a
               // conductivity far too large (or a heat capacity far too
               // small) would make that step vanish and the run never end.
-              const double       tau        = heat->stable_time_step();
-              const double       n_substeps = std::ceil(end_time / tau);
-              std::ostringstream s;
-              s << "Heat: conduction is stable only in sub-steps of " << tau
-                << " s here (from the conductivities, "
-                << heat_parameters.conductivity[0] << " and "
-                << heat_parameters.conductivity[1]
-                << " W/(m K) for binder and grains, their densities and "
-                   "specific heats and the element size), so Time/End time = "
-                << end_time << " s takes about " << n_substeps
-                << " sub-steps, more than Time/Maximum steps = "
-                << maximum_steps
-                << ". Check the conductivities' units (W/(m K)) and the "
-                   "specific heats' (J/(kg K)), set Heat/Mode = adiabatic, "
-                   "or raise Time/Maximum steps to insist.";
-              AssertThrow(maximum_steps == 0 || n_substeps <= maximum_steps,
-                          dealii::ExcMessage(s.str()));
+              const double tau        = heat->stable_time_step();
+              const double n_substeps = std::ceil(end_time / tau);
+              if (maximum_steps > 0 && n_substeps > maximum_steps)
+                {
+                  std::ostringstream s;
+                  s << "Heat: conduction is stable only in sub-steps of " << tau
+                    << " s here (from the conductivities, "
+                    << heat_parameters.conductivity[0] << " and "
+                    << heat_parameters.conductivity[1]
+                    << " W/(m K) for binder and grains, their densities and "
+                       "specific heats and the element size), so Time/End "
+                       "time = "
+                    << end_time << " s takes about " << n_substeps
+                    << " sub-steps, more than Time/Maximum steps = "
+                    << maximum_steps
+                    << ". Check the conductivities' units (W/(m K)) and the "
+                       "specific heats' (J/(kg K)), set Heat/Mode = "
+                       "adiabatic, or raise Time/Maximum steps to insist.";
+                  AssertThrow(false, dealii::ExcMessage(s.str()));
+                }
             }
         }
 

@@ -42,19 +42,16 @@ namespace pbx
        * @p interval (s). Within a thousand intervals one by one, as the
        * output times have always been accumulated; farther (an interval
        * far below the time step) it jumps to within one interval of @p t
-       * first, and an interval below the resolution of the time (or 0)
-       * moves it just past @p t: then every step writes. (Adding the
-       * interval one by one, an interval of 1e-30 s never got there.)
+       * first, and an interval below the resolution of the time moves it
+       * just past @p t: then every step writes. (Adding the interval one
+       * by one, an interval of 1e-30 s never got there.) @p interval > 0:
+       * the parameters refuse a history interval of 0, and a field or
+       * checkpoint interval of 0 never comes due.
        */
       void
       advance_output_time(double &next, const double interval, const double t)
       {
         const double infinity = std::numeric_limits<double>::infinity();
-        if (!(interval > 0))
-          {
-            next = std::nextafter(t, infinity); // every step
-            return;
-          }
         if (next + 1000 * interval <= t)
           next += interval * std::floor((t - next) / interval);
         while (next <= t)
