@@ -131,6 +131,18 @@ namespace pbx
       // Initial forces (zero at rest, but computed for consistency).
       current_u.update_ghost_values();
       compute_forces<true>(dt);
+      // The reaction at the start, m a_prescribed - f, as after every step:
+      // the external work of the first step is the trapezoid from it. (From
+      // 0 instead, the first step lost m a^2 dt^2 / 4 per top dof while the
+      // ramp accelerates the impactor, an offset the ledger carried to the
+      // end.)
+      const double a_top = model.loading->acceleration(current_time);
+      for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
+        {
+          const unsigned int i = mesh.top_dofs[k];
+          top_reaction[k] =
+            mesh.mass.local_element(i) * a_top - current_f.local_element(i);
+        }
     }
 
     void

@@ -1,7 +1,8 @@
 // Without failure, the energy ledger closes: the external work (reaction
 // times prescribed motion) equals kinetic + strain + recoverable cohesive
 // energy + viscous dissipation of the binder, with a residual below 0.1 % of
-// the external work, for a two-phase specimen, confined and unconfined, and
+// the external work (also after the first two steps), for a two-phase
+// specimen, confined and unconfined, and
 // unconfined with the top stuck in x (Loading/Top): the top nodes then do
 // not move in x, where the sliding top spreads.
 
@@ -28,6 +29,15 @@ main(int argc, char **argv)
         "\n set Top = " + (stuck ? "stuck" : "sliding") +
         "\n set Impact velocity = 5\n set Ramp time = 5e-8\nend\n"
         "subsection Output\n set Test mode = true\nend\n");
+      // After two steps, within the ramp: the first step's work begins
+      // from the reaction that starts the ramp's acceleration (from 0 it
+      // was short by m a^2 dt^2 / 4 per top dof, 7 % of W here).
+      s->advance_to(1e-9);
+      const auto start = s->energies();
+      check(std::abs(start.residual()) < 1e-3 * start.external_work,
+            case_ + ": after two steps |residual| < 0.1 % of the external "
+                    "work",
+            std::to_string(start.residual() / start.external_work));
       s->advance_to(3e-7);
       const auto   e      = s->energies();
       const auto   failed = s->failed_faces();
