@@ -43,6 +43,16 @@ namespace pbx
         "beyond, its two nodes use node-to-segment contact for good "
         "(dimensionless).");
       prm.declare_entry(
+        "Vertex depth",
+        "1e-6",
+        dealii::Patterns::Double(0),
+        "Where failed faces meet at a vertex, the node pairs hold each cell "
+        "against its edge neighbours only; a node of such a pair that has "
+        "entered a cell meeting its own at the vertex only, deeper than "
+        "this, is held against that cell's failed sides. Shallower "
+        "overlaps are those of the faces' compression under K0, which "
+        "intact material has too (m).");
+      prm.declare_entry(
         "Sweeps",
         "8",
         dealii::Patterns::Integer(1, 50),
@@ -77,6 +87,7 @@ namespace pbx
       enabled       = prm.get_bool("Enabled");
       search_margin = prm.get_double("Search margin");
       release_slip  = prm.get_double("Release slip");
+      vertex_depth  = prm.get_double("Vertex depth");
       sweeps        = prm.get_integer("Sweeps");
       tolerance     = prm.get_double("Tolerance");
       for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)

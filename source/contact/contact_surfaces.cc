@@ -119,6 +119,24 @@ namespace pbx
     ContactSurfaces::~ContactSurfaces() = default;
 
 
+    void
+    ContactSurfaces::find_cells_of_dofs()
+    {
+      cell_of_dof.clear();
+      for (unsigned int c = 0; c < mesh.n_cells + mesh.n_ghost_cells; ++c)
+        {
+          const unsigned int *d =
+            c < mesh.n_cells ? &mesh.cell_dofs[6 * c] :
+                               &mesh.ghost_cell_dofs[6 * (c - mesh.n_cells)];
+          for (unsigned int i = 0; i < 6; ++i)
+            {
+              if (d[i] >= cell_of_dof.size())
+                cell_of_dof.resize(d[i] + 1, invalid);
+              cell_of_dof[d[i]] = c;
+            }
+        }
+    }
+
     unsigned int
     ContactSurfaces::add_segment(const std::array<unsigned int, 4> &dofs,
                                  const std::array<double, 4>       &X,
@@ -127,18 +145,7 @@ namespace pbx
       for (const unsigned int dof : dofs)
         slot_of(dof);
       if (cell_of_dof.empty())
-        for (unsigned int c = 0; c < mesh.n_cells + mesh.n_ghost_cells; ++c)
-          {
-            const unsigned int *d =
-              c < mesh.n_cells ? &mesh.cell_dofs[6 * c] :
-                                 &mesh.ghost_cell_dofs[6 * (c - mesh.n_cells)];
-            for (unsigned int i = 0; i < 6; ++i)
-              {
-                if (d[i] >= cell_of_dof.size())
-                  cell_of_dof.resize(d[i] + 1, invalid);
-                cell_of_dof[d[i]] = c;
-              }
-          }
+        find_cells_of_dofs();
       // The third node of the segment's cell (none for a mesh view without
       // cells).
       const unsigned int c =
@@ -437,6 +444,9 @@ namespace pbx
           candidates[s].clear();
           find_candidates_of_slave(s, u, 0.);
         }
+      vertex_rows.clear();
+      vertex_scanned.clear();
+      vertex_candidates_stale = true;
     }
 
     void
@@ -512,6 +522,7 @@ namespace pbx
       for (unsigned int k = first_segment; k < segments.size(); ++k)
         for (unsigned int i = 0; i < 4; i += 2)
           track(segments[k].dofs[i], segments[k].dofs[i + 1], u);
+      vertex_candidates_stale = true;
     }
 
     // ---------------------------------------------------------------------
@@ -731,8 +742,6 @@ namespace pbx
     ContactSurfaces::collect_slave_constraints(const StepState &state)
     {
       const double *u        = state.displacement->begin();
-      const double *v        = state.velocity->begin();
-      const double  dt       = state.time_step;
       const auto    position = [u](const unsigned int dof, const double X) {
         return X + u[dof];
       };
@@ -956,63 +965,10 @@ namespace pbx
                   closest     = j;
                 }
             }
-          sl.master = invalid;
-          // The slave against candidate j: the parameter of its projection
-          // and its gap, by the same operations as above, and if it is in
-          // contact (behind the segment, within its ends and the margin) and
-          // approaches, its constraint.
+          sl.master               = invalid;
           const auto hold_against = [&](const unsigned int j) {
-            const unsigned int k  = segment[j];
-            const double      *mb = &ends[4 * k];
-            const double       x1 = mb[0] + shift[j];
-            const double       y1 = mb[1];
-            const double       ex = mb[2] + shift[j] - x1;
-            const double       ey = mb[3] - y1;
-            const double       l2 = ex * ex + ey * ey;
-            const double       l  = std::sqrt(l2);
-            const double       rx = xs - x1, ry = ys - y1;
-            const double       xi_ = (rx * ex + ry * ey) / l2;
-            const double       gap = (rx * ey - ry * ex) / l;
-            if (xi_ < -xi_tolerance || xi_ > 1 + xi_tolerance || gap >= 0. ||
-                gap < -margin)
-              return;
-            // The same gap at the start of the step.
-            const Segment &m   = segments[k];
-            const double   xi  = std::min(1., std::max(0., xi_));
-            const double   o1x = x1 - dt * v[m.dofs[0]];
-            const double   o1y = y1 - dt * v[m.dofs[1]];
-            const double   oex = ex - dt * (v[m.dofs[2]] - v[m.dofs[0]]);
-            const double   oey = ey - dt * (v[m.dofs[3]] - v[m.dofs[1]]);
-            const double   orx = xs - dt * v[sl.dofs[0]] - o1x;
-            const double   ory = ys - dt * v[sl.dofs[1]] - o1y;
-            const double   gap_old =
-              (orx * oey - ory * oex) / std::sqrt(oex * oex + oey * oey);
-            const double held = std::min(0., gap_old);
-            if (gap >= held)
-              return;
-
-            Row<3> &c      = slave_rows.emplace_back();
-            Record &record = slave_records.emplace_back();
-            // the outward normal of the segment: n = (t_y, -t_x)
-            c.nx                          = ey / l;
-            c.ny                          = -(ex / l);
-            const unsigned int dofs[3][2] = {{sl.dofs[0], sl.dofs[1]},
-                                             {m.dofs[0], m.dofs[1]},
-                                             {m.dofs[2], m.dofs[3]}};
-            c.w[0]                        = 1.;
-            c.w[1]                        = -(1 - xi);
-            c.w[2]                        = -xi;
-            for (unsigned int i = 0; i < 3; ++i)
-              for (unsigned int d = 0; d < 2; ++d)
-                c.node[i][d] = touched_slot[dofs[i][d]];
-            record.gap      = gap;
-            record.type     = Cohesive::interface_type(sl.phase, m.phase);
-            c.mu            = laws.friction_coefficient(record.type);
-            record.phase[0] = sl.phase;
-            record.phase[1] = m.phase;
-            finish_constraint(c, record, state, held);
-            ++n_closed_slaves;
-            sl.master = k;
+            if (hold_slave(sl, segment[j], shift[j], xs, ys, state))
+              sl.master = segment[j];
           };
           if (closest == invalid)
             continue;
@@ -1024,6 +980,224 @@ namespace pbx
             if (j != closest)
               hold_against(j);
         }
+      collect_vertex_constraints(state);
+    }
+
+    int
+    ContactSurfaces::across_vertex(const unsigned int s,
+                                   const unsigned int k,
+                                   const double       shift) const
+    {
+      const Slave   &sl = slaves[s];
+      const Segment &m  = segments[k];
+      const double   L  = mesh.side_length;
+      // Reference positions: a periodic face's sides both have its minus
+      // side's, so x is compared modulo L.
+      const double tolerance  = 1e-6 * mesh.element_size;
+      const auto   same_point = [&](const double *a, const double *b) {
+        double dx = a[0] - b[0];
+        if (mesh.periodic)
+          dx -= L * std::round(dx / L);
+        return std::abs(dx) < tolerance && std::abs(a[1] - b[1]) < tolerance;
+      };
+      const double end_1[2] = {m.X[0] + shift, m.X[1]};
+      const double end_2[2] = {m.X[2] + shift, m.X[3]};
+      const int    end      = same_point(end_1, sl.X.data()) ? 0 :
+                              same_point(end_2, sl.X.data()) ? 1 :
+                                                               -1;
+      if (end < 0)
+        return -1;
+      // (a mesh view without cells has none)
+      if (std::max(sl.dofs[0], m.dofs[0]) >= cell_of_dof.size())
+        return -1;
+      const unsigned int own   = cell_of_dof[sl.dofs[0]];
+      const unsigned int other = cell_of_dof[m.dofs[0]];
+      if (own == invalid || other == invalid || other == own)
+        return -1;
+      const auto vertices = [this](const unsigned int c) {
+        return c < mesh.n_cells ?
+                 &mesh.cell_vertices[6 * c] :
+                 &mesh.ghost_cell_vertices[6 * (c - mesh.n_cells)];
+      };
+      const double *A = vertices(own), *B = vertices(other);
+      unsigned int  shared = 0;
+      for (unsigned int a = 0; a < 3; ++a)
+        for (unsigned int b = 0; b < 3; ++b)
+          shared += same_point(A + 2 * a, B + 2 * b);
+      // (edge neighbours share a face, whose node pairs hold them)
+      return shared < 2 ? end : -1;
+    }
+
+    void
+    ContactSurfaces::update_vertex_candidates(const std::size_t n_owned)
+    {
+      const unsigned int n_slaves = slaves.size();
+      vertex_scanned.resize(n_slaves, 0);
+      const std::size_t n_old = vertex_rows.size();
+      for (unsigned int s = 0; s < n_slaves; ++s)
+        {
+          // (a released pair is released for good: its node is a live slave)
+          const Slave &sl = slaves[s];
+          if (sl.pair == invalid || (pair_flags[sl.pair] & released_flag) ||
+              sl.dofs[0] >= n_owned)
+            continue;
+          // The candidates found since the last scan (the search only adds
+          // to a slave's list, or makes it afresh: rebuild_search()).
+          const Candidates &list = candidates[s];
+          for (unsigned int &j = vertex_scanned[s]; j < list.size(); ++j)
+            {
+              const unsigned int k     = list.segment[j];
+              const double       shift = list.shift[j];
+              const int          end   = across_vertex(s, k, shift);
+              if (end < 0)
+                continue;
+              const Segment  &m = segments[k];
+              VertexCandidate c;
+              c.slave   = s;
+              c.index   = j;
+              c.segment = k;
+              c.shift   = shift;
+              c.dofs    = {
+                   {sl.dofs[0], sl.dofs[1], m.dofs[2 * end], m.dofs[2 * end + 1]}};
+              c.offset = {
+                {sl.X[0] - (m.X[2 * end] + shift), sl.X[1] - m.X[2 * end + 1]}};
+              vertex_rows.push_back(c);
+            }
+        }
+      // In the order of the slaves and their candidates, whenever they were
+      // found (a resumed run scans them afresh): the new ones merge in.
+      const auto by_slave = [](const VertexCandidate &a,
+                               const VertexCandidate &b) {
+        return a.slave < b.slave || (a.slave == b.slave && a.index < b.index);
+      };
+      std::sort(vertex_rows.begin() + n_old, vertex_rows.end(), by_slave);
+      std::inplace_merge(vertex_rows.begin(),
+                         vertex_rows.begin() + n_old,
+                         vertex_rows.end(),
+                         by_slave);
+      vertex_candidates_stale = false;
+    }
+
+    void
+    ContactSurfaces::collect_vertex_constraints(const StepState &state)
+    {
+      const double     *u       = state.displacement->begin();
+      const std::size_t n_owned = state.displacement->locally_owned_size();
+      if (vertex_candidates_stale)
+        update_vertex_candidates(n_owned);
+      const double *ends  = segment_ends.data();
+      const double *apex  = segment_apex.data();
+      const double  depth = laws.vertex_depth;
+      const auto    held  = [this](const Slave &e) {
+        return e.pair != invalid && (pair_flags[e.pair] & failed_flag) &&
+               !(pair_flags[e.pair] & released_flag);
+      };
+      for (const VertexCandidate &c : vertex_rows)
+        {
+          // The node is no deeper inside the cell than it is far from the
+          // cell's node at the vertex: within the depth of it, nothing to
+          // do (nearly every candidate, every step).
+          const double rx = c.offset[0] + (u[c.dofs[0]] - u[c.dofs[2]]);
+          const double ry = c.offset[1] + (u[c.dofs[1]] - u[c.dofs[3]]);
+          if (!(rx * rx + ry * ry > depth * depth))
+            continue;
+          const Slave &sl = slaves[c.slave];
+          if (!held(sl))
+            continue;
+          // One contact point per node: none where its other entry is a
+          // live slave (which is judged against these segments too), the
+          // first entry where both are held.
+          if (sl.twin != invalid)
+            {
+              const Slave &twin = slaves[sl.twin];
+              if (twin.pair == invalid ||
+                  (pair_flags[twin.pair] & released_flag) ||
+                  (sl.twin < c.slave && held(twin)))
+                continue;
+            }
+          // inside the segment's cell (counter-clockwise x1, x2, x3), and
+          // deeper than the depth behind the segment?
+          const unsigned int k  = c.segment;
+          const double       sh = c.shift;
+          const double       xs = sl.X[0] + u[sl.dofs[0]];
+          const double       ys = sl.X[1] + u[sl.dofs[1]];
+          const double       x1 = ends[4 * k] + sh, y1 = ends[4 * k + 1];
+          const double       x2 = ends[4 * k + 2] + sh, y2 = ends[4 * k + 3];
+          const double       x3 = apex[2 * k] + sh, y3 = apex[2 * k + 1];
+          const double       c1 = (x2 - x1) * (ys - y1) - (y2 - y1) * (xs - x1);
+          const double       c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
+          const double       c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
+          if (c1 > 0. && c2 > 0. && c3 > 0. &&
+              c1 > depth *
+                     std::sqrt((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1)))
+            hold_slave(sl, k, sh, xs, ys, state);
+        }
+    }
+
+    bool
+    ContactSurfaces::hold_slave(const Slave       &sl,
+                                const unsigned int k,
+                                const double       shift,
+                                const double       xs,
+                                const double       ys,
+                                const StepState   &state)
+    {
+      // The parameter of the slave's projection and its gap, by the same
+      // operations as the search's, and if it is in contact (behind the
+      // segment, within its ends and the margin) and approaches, its
+      // constraint.
+      const double *v  = state.velocity->begin();
+      const double  dt = state.time_step;
+      const double *mb = &segment_ends[4 * k];
+      const double  x1 = mb[0] + shift;
+      const double  y1 = mb[1];
+      const double  ex = mb[2] + shift - x1;
+      const double  ey = mb[3] - y1;
+      const double  l2 = ex * ex + ey * ey;
+      const double  l  = std::sqrt(l2);
+      const double  rx = xs - x1, ry = ys - y1;
+      const double  xi_ = (rx * ex + ry * ey) / l2;
+      const double  gap = (rx * ey - ry * ex) / l;
+      if (xi_ < -xi_tolerance || xi_ > 1 + xi_tolerance || gap >= 0. ||
+          gap < -margin)
+        return false;
+      // The same gap at the start of the step.
+      const Segment &m   = segments[k];
+      const double   xi  = std::min(1., std::max(0., xi_));
+      const double   o1x = x1 - dt * v[m.dofs[0]];
+      const double   o1y = y1 - dt * v[m.dofs[1]];
+      const double   oex = ex - dt * (v[m.dofs[2]] - v[m.dofs[0]]);
+      const double   oey = ey - dt * (v[m.dofs[3]] - v[m.dofs[1]]);
+      const double   orx = xs - dt * v[sl.dofs[0]] - o1x;
+      const double   ory = ys - dt * v[sl.dofs[1]] - o1y;
+      const double   gap_old =
+        (orx * oey - ory * oex) / std::sqrt(oex * oex + oey * oey);
+      const double held = std::min(0., gap_old);
+      if (gap >= held)
+        return false;
+
+      Row<3> &c      = slave_rows.emplace_back();
+      Record &record = slave_records.emplace_back();
+      // the outward normal of the segment: n = (t_y, -t_x)
+      c.nx                          = ey / l;
+      c.ny                          = -(ex / l);
+      const unsigned int dofs[3][2] = {{sl.dofs[0], sl.dofs[1]},
+                                       {m.dofs[0], m.dofs[1]},
+                                       {m.dofs[2], m.dofs[3]}};
+      c.w[0]                        = 1.;
+      c.w[1]                        = -(1 - xi);
+      c.w[2]                        = -xi;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int d = 0; d < 2; ++d)
+          c.node[i][d] = touched_slot[dofs[i][d]];
+      record.gap      = gap;
+      record.type     = Cohesive::interface_type(sl.phase, m.phase);
+      c.mu            = laws.friction_coefficient(record.type);
+      record.phase[0] = sl.phase;
+      record.phase[1] = m.phase;
+      finish_constraint(c, record, state, held);
+      ++n_closed_slaves;
+      return true;
     }
 
     // ---------------------------------------------------------------------
@@ -1462,6 +1636,10 @@ namespace pbx
             for (unsigned int i = 0; i < stored.size(); ++i)
               for (const Stored &record : stored[i])
                 s.candidates[i].push_back(record.segment, record.shift);
+            // (the candidates across a vertex are scanned afresh)
+            s.vertex_rows.clear();
+            s.vertex_scanned.clear();
+            s.vertex_candidates_stale = true;
           }
       }
       archive(s.slave_of_dof);
@@ -1530,6 +1708,10 @@ namespace pbx
     {
       serialize_members([&reader](auto &member) { reader.get(member); }, *this);
       live_slaves_stale = true;
+      // (made with the first segment, and read by the scan of the
+      // candidates across a vertex)
+      if (!segments.empty())
+        find_cells_of_dofs();
       bool with_trees;
       reader.get(with_trees);
       trees.reset();

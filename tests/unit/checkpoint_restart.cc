@@ -6,7 +6,9 @@
 // crack records must equal the uninterrupted run's byte for byte, though
 // the stopped run wrote rows past its checkpoint and a partial
 // checkpoint.h5.tmp lies beside it, as a kill -9 while writing would leave.
-// The stop falls after faces have failed and contact is at work. Then the
+// The stop falls after faces have failed and contact is at work (with a
+// vertex depth of 10 nm, so that nodes of held pairs are held across
+// vertices too, whose candidates a resumed run finds afresh). Then the
 // refusals: a checkpoint cut short, a missing one and (on 2 processes) one
 // resumed on another number of processes.
 
@@ -106,6 +108,7 @@ namespace
   {
     return pbx_tests::two_grain_specimen() +
            pbx_tests::contact_with_friction("0.5") +
+           "subsection Contact\n set Vertex depth = 1e-8\nend\n" +
            "subsection Loading\n set Lateral sides = unconfined\n"
            " set Impact velocity = 200\n set Ramp time = 2e-8\nend\n"
            "subsection Cohesive law\n set Eta0 = 1e-4\nend\n"

@@ -17,7 +17,9 @@
 // that side, also where it lies just above another, closer side, and against
 // that side only where it lies just behind the closer side; inside the cells
 // of two sides, against both. Of two sides equally close to a slave (at the
-// end they share), it is judged against the one it projects into.
+// end they share), it is judged against the one it projects into. The node
+// of a held pair at a vertex where failed faces meet, inside a cell that
+// meets its own cell at that vertex only, is held against that cell's sides.
 
 #include <pbx/contact/contact_surfaces.h>
 
@@ -452,6 +454,121 @@ main(int argc, char **argv)
               << "\n";
     check(held_1 && held_2,
           "equally close candidates: the one the slave projects into");
+  }
+  {
+    // Held pairs at a vertex: four binder cells of a crossed square around
+    // its centre V = (0, 0), A below, B right, C above, D left, and every
+    // face between them failed (faces 0 A|B, 1 B|C, 2 C|D, 3 D|A, from V
+    // outwards; the minus cell on the right). B and D have moved apart by
+    // 0.3 h each, so that all four faces open, and A's node at V (its
+    // pairs held) has entered C by 0.05 h, moving up by delta in the step;
+    // every other node is held. C meets A at V only, so no node pair holds
+    // them: with a vertex depth below the node's depth, A's node is held
+    // against C's two failed sides at V, and C's node at V, now inside A,
+    // against A's two; none against a side of the edge neighbours B and D.
+    // The approach is stopped, and the kinetic energy it loses is the
+    // normal loss. With a vertex depth beyond the node's depth, nothing is
+    // held.
+    const double a = 0.5 * h;
+    // cell c, node i: dofs 6 c + 2 i, 6 c + 2 i + 1; V is node 2 of each
+    std::vector<unsigned int> cell_dofs(24);
+    for (unsigned int i = 0; i < 24; ++i)
+      cell_dofs[i] = i;
+    std::vector<double> cell_vertices = {-a, -a, a,  -a, 0, 0,  // A
+                                         a,  -a, a,  a,  0, 0,  // B
+                                         a,  a,  -a, a,  0, 0,  // C
+                                         -a, a,  -a, -a, 0, 0}; // D
+    // per face: a = V and b, the minus and the plus cell, and the nodes
+    // of b in each
+    const double              b_of[4][2] = {{a, -a}, {a, a}, {-a, a}, {-a, -a}};
+    const unsigned int        minus[4]   = {0, 1, 2, 3};
+    const unsigned int        plus[4]    = {1, 2, 3, 0};
+    const unsigned int        b_minus[4] = {1, 1, 1, 1};
+    const unsigned int        b_plus[4]  = {0, 0, 0, 0};
+    std::vector<unsigned int> face_dofs;
+    std::vector<double>       face_tangent, face_weight, face_vertices;
+    std::vector<int>          face_cells;
+    std::vector<unsigned char> face_type(4, pbx::Cohesive::matrix);
+    for (unsigned int k = 0; k < 4; ++k)
+      {
+        const unsigned int nodes[4] = {6 * minus[k] + 4,
+                                       6 * plus[k] + 4,
+                                       6 * minus[k] + 2 * b_minus[k],
+                                       6 * plus[k] + 2 * b_plus[k]};
+        for (const unsigned int d : nodes)
+          face_dofs.insert(face_dofs.end(), {d, d + 1});
+        face_tangent.insert(face_tangent.end(), {b_of[k][0], b_of[k][1]});
+        face_weight.push_back(0.5 * std::sqrt(2.) * a);
+        face_vertices.insert(face_vertices.end(),
+                             {0., 0., b_of[k][0], b_of[k][1]});
+        face_cells.insert(face_cells.end(), {int(minus[k]), int(plus[k])});
+      }
+    MeshView view;
+    view.n_faces          = 4;
+    view.face_dofs        = face_dofs.data();
+    view.face_tangent     = face_tangent.data();
+    view.face_weight      = face_weight.data();
+    view.face_type        = face_type.data();
+    view.face_vertices    = face_vertices.data();
+    view.face_cells       = face_cells.data();
+    view.n_cells          = 4;
+    view.cell_dofs        = cell_dofs.data();
+    view.cell_vertices    = cell_vertices.data();
+    view.first_grain_cell = 4;
+    view.side_length      = 100 * h;
+    view.element_size     = h;
+    view.periodic         = false;
+    // A's node is 0.05 h / sqrt(2) = 1.06 um deep behind C's sides.
+    const auto enter = [&](const double  depth,
+                           double       &moved,
+                           unsigned int &contacts,
+                           double       &loss_ratio) {
+      ContactLaws laws  = laws_with(0.);
+      laws.vertex_depth = depth;
+      ContactSurfaces contact(laws, view);
+      register_all(contact, 4);
+      OneCorrection step(24, m, dt);
+      for (unsigned int i = 0; i < 24; ++i)
+        step.inverse_mass[i] = i == 4 || i == 5 ? 1 / m : 0.;
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          step.u[6 + 2 * i]  = 0.3 * h;  // B
+          step.u[18 + 2 * i] = -0.3 * h; // D
+        }
+      const double delta = 1e-3 * h;
+      step.u[5]          = 0.05 * h;
+      step.v[5]          = delta / dt;
+      step.correct(contact);
+      const ContactSurfaces::Statistics stats = contact.statistics();
+      moved             = (step.u[5] - (0.05 * h - delta)) / delta;
+      const double lost = 0.5 * m *
+                          ((delta / dt) * (delta / dt) - step.v[4] * step.v[4] -
+                           step.v[5] * step.v[5]);
+      contacts   = stats.closed_pairs + stats.closed_slaves;
+      loss_ratio = contact.step_ledger().normal_loss / lost;
+      std::cout << "A's node at V 1.06 um inside C, which meets A there only, "
+                << "vertex depth " << depth * 1e6 << " um: moved by "
+                << rounded(moved, 3)
+                << " x the approach; node pairs in contact "
+                << stats.closed_pairs << ", node-to-segment contacts "
+                << stats.closed_slaves << "\n";
+    };
+    double       moved, loss_ratio, moved_shallow, ratio_shallow;
+    unsigned int contacts, contacts_shallow;
+    enter(0.5e-6, moved, contacts, loss_ratio);
+    std::cout << "normal loss / kinetic energy lost " << rounded(loss_ratio, 9)
+              << "\n";
+    check(moved <= 1e-9 && moved > -1e-2,
+          "a held pair's node inside a cell across its vertex: its approach "
+          "stopped");
+    check(contacts == 4,
+          "each node at V held against the two failed sides of the cell "
+          "across the vertex, and nothing else");
+    check(std::abs(loss_ratio - 1) < 1e-9,
+          "the kinetic energy lost is the normal loss");
+    enter(2e-6, moved_shallow, contacts_shallow, ratio_shallow);
+    check(std::abs(moved_shallow - 1) < 1e-9 && contacts_shallow == 0,
+          "shallower than the vertex depth: not held");
   }
   return pbx_tests::exit_code();
 }

@@ -64,6 +64,14 @@ namespace pbx
        */
       double release_slip = 0.5;
 
+      /**
+       * Depth (m) beyond which a node of a held pair that has entered a cell
+       * meeting its own cell at a vertex only is held against that cell's
+       * failed sides at the vertex; shallower overlaps there are those of
+       * the faces' compression under K0, which intact material has too.
+       */
+      double vertex_depth = 1e-6;
+
       /** Largest number of Jacobi sweeps of the impulse corrector per
        * step. */
       unsigned int sweeps = default_sweeps;

@@ -171,6 +171,15 @@ namespace pbx
      *   s), with xi = (x_s - x_1).e/|e|^2 in [0, 1] and g = (x_s - x_1).n,
      *   and at most search_margin h behind it; the gap gradient is
      *   (n, -(1-xi) n, -xi n) on (s, 1, 2).
+     * - A node of a held pair at a vertex where failed faces meet, against
+     *   the failed sides ending at that vertex of the cells that meet its
+     *   own cell there only (no node pair holds those: around the vertex
+     *   each cell is held against its edge neighbours), once it is inside
+     *   one of those cells deeper than ContactLaws::vertex_depth: the same
+     *   node-to-segment constraint. Its candidates are those of the search
+     *   that lie across a vertex; a node within vertex_depth of the other
+     *   cell's node at the vertex cannot be that deep, which skips nearly
+     *   all of them at the cost of two loads.
      *
      * <h3>Corrector</h3>
      * With the gap g* at the predicted positions and g^n at the start of
@@ -527,6 +536,10 @@ namespace pbx
       void
       add_free_sides();
 
+      /** Fill cell_of_dof from the mesh view. */
+      void
+      find_cells_of_dofs();
+
       unsigned int
       add_segment(const std::array<unsigned int, 4> &dofs,
                   const std::array<double, 4>       &X,
@@ -562,6 +575,43 @@ namespace pbx
       /** Constraints of the active slave nodes. */
       void
       collect_slave_constraints(const StepState &state);
+
+      /**
+       * Constraints of the nodes of held pairs at a vertex where failed
+       * faces meet: such a node against the failed sides, ending at its
+       * vertex, of the cells that meet its own cell at that vertex only,
+       * once it is inside one of those cells deeper than
+       * ContactLaws::vertex_depth (doc/contact.md, "Held pairs at
+       * vertices"). Its edge neighbours are held by the node pairs.
+       */
+      void
+      collect_vertex_constraints(const StepState &state);
+
+      /** The end (0 or 1) of segment @p k, shifted by @p shift in x, at the
+       * reference position of slave @p s if the segment's cell meets the
+       * slave's cell at that vertex only; else -1. */
+      int
+      across_vertex(const unsigned int s,
+                    const unsigned int k,
+                    const double       shift) const;
+
+      /** Scan the candidates found since the last call of the owned slaves
+       * with a node pair for those across a vertex (across_vertex()) into
+       * vertex_rows. */
+      void
+      update_vertex_candidates(const std::size_t n_owned);
+
+      /** The constraint of slave @p sl at (@p xs, @p ys) against segment
+       * @p k, shifted by @p shift in x, if it is in contact and approaches
+       * (collect_slave_constraints()); returns whether it is. Reads
+       * segment_ends. */
+      bool
+      hold_slave(const Slave       &sl,
+                 const unsigned int k,
+                 const double       shift,
+                 const double       xs,
+                 const double       ys,
+                 const StepState   &state);
 
       /** Fill in the velocities and the requirement of the constraint just
        * added (its nodes given by their slots), and count it at its slots
@@ -662,7 +712,7 @@ namespace pbx
       /** Current (x, y) of every segment's apex (m), the same scratch. */
       std::vector<double> segment_apex;
       /** Owned cell c, or ghost cell n_cells + g, of every dof; built with
-       * the first segment. */
+       * the first segment, and after a load. */
       std::vector<unsigned int> cell_of_dof;
       /** Distance of each candidate of a slave, the scratch of
        * collect_slave_constraints(). */
@@ -678,7 +728,25 @@ namespace pbx
        * or a pair released. */
       std::vector<unsigned int> live_slaves;
       bool                      live_slaves_stale = true;
-      bool                      free_sides_added  = false;
+      /** A candidate segment across a vertex of an owned slave with a node
+       * pair (across_vertex()): the slave, the index of the candidate in
+       * its list, the segment and its shift, the (x, y) dofs of the slave
+       * and of the segment's node at the vertex, and the difference of
+       * their reference positions (0 up to round-off). */
+      struct VertexCandidate
+      {
+        unsigned int                slave, index, segment;
+        double                      shift;
+        std::array<unsigned int, 4> dofs;
+        std::array<double, 2>       offset;
+      };
+      /** The candidates across a vertex, by slave and candidate index, and
+       * how many of each slave's candidates were scanned for them; derived
+       * from candidates, so not in a checkpoint. */
+      std::vector<VertexCandidate> vertex_rows;
+      std::vector<unsigned int>    vertex_scanned;
+      bool                         vertex_candidates_stale = true;
+      bool                         free_sides_added        = false;
 
       // Search
       std::unique_ptr<SearchTrees> trees;
