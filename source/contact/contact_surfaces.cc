@@ -444,9 +444,6 @@ namespace pbx
           candidates[s].clear();
           find_candidates_of_slave(s, u, 0.);
         }
-      vertex_rows.clear();
-      vertex_scanned.clear();
-      vertex_candidates_stale = true;
     }
 
     void
@@ -522,7 +519,6 @@ namespace pbx
       for (unsigned int k = first_segment; k < segments.size(); ++k)
         for (unsigned int i = 0; i < 4; i += 2)
           track(segments[k].dofs[i], segments[k].dofs[i + 1], u);
-      vertex_candidates_stale = true;
     }
 
     // ---------------------------------------------------------------------
@@ -985,8 +981,7 @@ namespace pbx
 
     int
     ContactSurfaces::across_vertex(const unsigned int s,
-                                   const unsigned int k,
-                                   const double       shift) const
+                                   const unsigned int k) const
     {
       const Slave   &sl = slaves[s];
       const Segment &m  = segments[k];
@@ -1000,11 +995,9 @@ namespace pbx
           dx -= L * std::round(dx / L);
         return std::abs(dx) < tolerance && std::abs(a[1] - b[1]) < tolerance;
       };
-      const double end_1[2] = {m.X[0] + shift, m.X[1]};
-      const double end_2[2] = {m.X[2] + shift, m.X[3]};
-      const int    end      = same_point(end_1, sl.X.data()) ? 0 :
-                              same_point(end_2, sl.X.data()) ? 1 :
-                                                               -1;
+      const int end = same_point(&m.X[0], sl.X.data()) ? 0 :
+                      same_point(&m.X[2], sl.X.data()) ? 1 :
+                                                         -1;
       if (end < 0)
         return -1;
       // (a mesh view without cells has none)
@@ -1028,54 +1021,97 @@ namespace pbx
       return shared < 2 ? end : -1;
     }
 
+    std::uint64_t
+    ContactSurfaces::vertex_key(const double x, const double y) const
+    {
+      // The vertices of the mesh lie on a grid of h/2: on a grid a
+      // thousandth of h they round far from a boundary. x modulo L where
+      // the sides are periodic (a periodic face's sides have its minus
+      // side's reference positions).
+      const double q  = 1e-3 * mesh.element_size;
+      std::int64_t ix = std::llround(x / q), iy = std::llround(y / q);
+      if (mesh.periodic)
+        {
+          const std::int64_t n = std::llround(mesh.side_length / q);
+          ix                   = ((ix % n) + n) % n;
+        }
+      return (static_cast<std::uint64_t>(ix) << 32) ^
+             static_cast<std::uint64_t>(iy & 0xffffffff);
+    }
+
     void
     ContactSurfaces::update_vertex_candidates(const std::size_t n_owned)
     {
-      const unsigned int n_slaves = slaves.size();
-      vertex_scanned.resize(n_slaves, 0);
+      const unsigned int n_segments = segments.size(), n_slaves = slaves.size();
+      const unsigned int old_segments = n_vertex_segments,
+                         old_slaves   = n_vertex_slaves;
+      for (unsigned int k = old_segments; k < n_segments; ++k)
+        for (unsigned int e = 0; e < 2; ++e)
+          vertex_segments[vertex_key(segments[k].X[2 * e],
+                                     segments[k].X[2 * e + 1])]
+            .push_back(k);
+      // (a slave is computed by the process that owns it)
+      for (unsigned int s = old_slaves; s < n_slaves; ++s)
+        if (slaves[s].pair != invalid && slaves[s].dofs[0] < n_owned)
+          vertex_slaves[vertex_key(slaves[s].X[0], slaves[s].X[1])].push_back(
+            s);
+      n_vertex_segments = n_segments;
+      n_vertex_slaves   = n_slaves;
+
       const std::size_t n_old = vertex_rows.size();
-      for (unsigned int s = 0; s < n_slaves; ++s)
-        {
-          // (a released pair is released for good: its node is a live slave)
-          const Slave &sl = slaves[s];
-          if (sl.pair == invalid || (pair_flags[sl.pair] & released_flag) ||
-              sl.dofs[0] >= n_owned)
-            continue;
-          // The candidates found since the last scan (the search only adds
-          // to a slave's list, or makes it afresh: rebuild_search()).
-          const Candidates &list = candidates[s];
-          for (unsigned int &j = vertex_scanned[s]; j < list.size(); ++j)
-            {
-              const unsigned int k     = list.segment[j];
-              const double       shift = list.shift[j];
-              const int          end   = across_vertex(s, k, shift);
-              if (end < 0)
-                continue;
-              const Segment  &m = segments[k];
-              VertexCandidate c;
-              c.slave   = s;
-              c.index   = j;
-              c.segment = k;
-              c.shift   = shift;
-              c.dofs    = {
-                   {sl.dofs[0], sl.dofs[1], m.dofs[2 * end], m.dofs[2 * end + 1]}};
-              c.offset = {
-                {sl.X[0] - (m.X[2 * end] + shift), sl.X[1] - m.X[2 * end + 1]}};
-              vertex_rows.push_back(c);
-            }
-        }
-      // In the order of the slaves and their candidates, whenever they were
-      // found (a resumed run scans them afresh): the new ones merge in.
+      const auto add = [this](const unsigned int s, const unsigned int k) {
+        const int end = across_vertex(s, k);
+        if (end < 0)
+          return;
+        const Slave   &sl = slaves[s];
+        const Segment &m  = segments[k];
+        const double   L  = mesh.side_length;
+        // the segment in the slave's image
+        const double shift =
+          mesh.periodic ? L * std::round((sl.X[0] - m.X[2 * end]) / L) : 0.;
+        VertexCandidate c;
+        c.slave   = s;
+        c.segment = k;
+        c.shift   = shift;
+        c.dofs    = {
+             {sl.dofs[0], sl.dofs[1], m.dofs[2 * end], m.dofs[2 * end + 1]}};
+        c.offset = {
+          {sl.X[0] - (m.X[2 * end] + shift), sl.X[1] - m.X[2 * end + 1]}};
+        vertex_rows.push_back(c);
+      };
+      // new slaves against every segment at their vertex, the others
+      // against the new segments
+      for (unsigned int s = old_slaves; s < n_slaves; ++s)
+        if (slaves[s].pair != invalid && slaves[s].dofs[0] < n_owned)
+          {
+            const auto at =
+              vertex_segments.find(vertex_key(slaves[s].X[0], slaves[s].X[1]));
+            if (at != vertex_segments.end())
+              for (const unsigned int k : at->second)
+                add(s, k);
+          }
+      for (unsigned int k = old_segments; k < n_segments; ++k)
+        for (unsigned int e = 0; e < 2; ++e)
+          {
+            const auto at = vertex_slaves.find(
+              vertex_key(segments[k].X[2 * e], segments[k].X[2 * e + 1]));
+            if (at != vertex_slaves.end())
+              for (const unsigned int s : at->second)
+                if (s < old_slaves)
+                  add(s, k);
+          }
+      // In the order of the slaves and segments, whenever they registered
+      // (a resumed run makes the list afresh): the new ones merge in.
       const auto by_slave = [](const VertexCandidate &a,
                                const VertexCandidate &b) {
-        return a.slave < b.slave || (a.slave == b.slave && a.index < b.index);
+        return a.slave < b.slave ||
+               (a.slave == b.slave && a.segment < b.segment);
       };
       std::sort(vertex_rows.begin() + n_old, vertex_rows.end(), by_slave);
       std::inplace_merge(vertex_rows.begin(),
                          vertex_rows.begin() + n_old,
                          vertex_rows.end(),
                          by_slave);
-      vertex_candidates_stale = false;
     }
 
     void
@@ -1083,7 +1119,8 @@ namespace pbx
     {
       const double     *u       = state.displacement->begin();
       const std::size_t n_owned = state.displacement->locally_owned_size();
-      if (vertex_candidates_stale)
+      if (n_vertex_segments < segments.size() ||
+          n_vertex_slaves < slaves.size())
         update_vertex_candidates(n_owned);
       const double *ends  = segment_ends.data();
       const double *apex  = segment_apex.data();
@@ -1636,10 +1673,6 @@ namespace pbx
             for (unsigned int i = 0; i < stored.size(); ++i)
               for (const Stored &record : stored[i])
                 s.candidates[i].push_back(record.segment, record.shift);
-            // (the candidates across a vertex are scanned afresh)
-            s.vertex_rows.clear();
-            s.vertex_scanned.clear();
-            s.vertex_candidates_stale = true;
           }
       }
       archive(s.slave_of_dof);
@@ -1708,10 +1741,14 @@ namespace pbx
     {
       serialize_members([&reader](auto &member) { reader.get(member); }, *this);
       live_slaves_stale = true;
-      // (made with the first segment, and read by the scan of the
-      // candidates across a vertex)
+      // (made with the first segment, and read by the search of the
+      // candidates across a vertex, which a resumed run makes afresh)
       if (!segments.empty())
         find_cells_of_dofs();
+      vertex_segments.clear();
+      vertex_slaves.clear();
+      vertex_rows.clear();
+      n_vertex_segments = n_vertex_slaves = 0;
       bool with_trees;
       reader.get(with_trees);
       trees.reset();

@@ -176,10 +176,11 @@ namespace pbx
      *   own cell there only (no node pair holds those: around the vertex
      *   each cell is held against its edge neighbours), once it is inside
      *   one of those cells deeper than ContactLaws::vertex_depth: the same
-     *   node-to-segment constraint. Its candidates are those of the search
-     *   that lie across a vertex; a node within vertex_depth of the other
-     *   cell's node at the vertex cannot be that deep, which skips nearly
-     *   all of them at the cost of two loads.
+     *   node-to-segment constraint. Its candidates come from the reference
+     *   positions of the registered segments and slaves (not from the
+     *   search); a node within vertex_depth of the other cell's node at
+     *   the vertex cannot be that deep, which skips nearly all of them at
+     *   the cost of two loads.
      *
      * <h3>Corrector</h3>
      * With the gap g* at the predicted positions and g^n at the start of
@@ -587,17 +588,22 @@ namespace pbx
       void
       collect_vertex_constraints(const StepState &state);
 
-      /** The end (0 or 1) of segment @p k, shifted by @p shift in x, at the
-       * reference position of slave @p s if the segment's cell meets the
-       * slave's cell at that vertex only; else -1. */
+      /** The end (0 or 1) of segment @p k at the reference position of
+       * slave @p s (x modulo L where the sides are periodic) if the
+       * segment's cell meets the slave's cell at that vertex only; else
+       * -1. */
       int
-      across_vertex(const unsigned int s,
-                    const unsigned int k,
-                    const double       shift) const;
+      across_vertex(const unsigned int s, const unsigned int k) const;
 
-      /** Scan the candidates found since the last call of the owned slaves
-       * with a node pair for those across a vertex (across_vertex()) into
-       * vertex_rows. */
+      /** A key of the reference position (@p x, @p y) of a vertex, the same
+       * for its periodic images. */
+      std::uint64_t
+      vertex_key(const double x, const double y) const;
+
+      /** Enter the segments and the owned slaves (local dof below
+       * @p n_owned) with a node pair registered since the last call in
+       * vertex_segments and vertex_slaves, and add the candidates across a
+       * vertex they make (across_vertex()) to vertex_rows. */
       void
       update_vertex_candidates(const std::size_t n_owned);
 
@@ -729,24 +735,29 @@ namespace pbx
       std::vector<unsigned int> live_slaves;
       bool                      live_slaves_stale = true;
       /** A candidate segment across a vertex of an owned slave with a node
-       * pair (across_vertex()): the slave, the index of the candidate in
-       * its list, the segment and its shift, the (x, y) dofs of the slave
-       * and of the segment's node at the vertex, and the difference of
-       * their reference positions (0 up to round-off). */
+       * pair
+       * (across_vertex()): the slave, the segment and its shift into the
+       * slave's image, the (x, y) dofs of the slave and of the segment's
+       * node at the vertex, and the difference of their reference positions
+       * (0 up to round-off). */
       struct VertexCandidate
       {
-        unsigned int                slave, index, segment;
+        unsigned int                slave, segment;
         double                      shift;
         std::array<unsigned int, 4> dofs;
         std::array<double, 2>       offset;
       };
-      /** The candidates across a vertex, by slave and candidate index, and
-       * how many of each slave's candidates were scanned for them; derived
-       * from candidates, so not in a checkpoint. */
+      /** The candidates across a vertex, by slave and segment; found from
+       * the reference positions as the segments and slaves register
+       * (update_vertex_candidates()), so not in a checkpoint. */
       std::vector<VertexCandidate> vertex_rows;
-      std::vector<unsigned int>    vertex_scanned;
-      bool                         vertex_candidates_stale = true;
-      bool                         free_sides_added        = false;
+      /** The segments ending at, and the slaves with a node pair at, each
+       * vertex (vertex_key()), and how many segments and slaves are in
+       * them. */
+      std::unordered_map<std::uint64_t, std::vector<unsigned int>>
+                   vertex_segments, vertex_slaves;
+      unsigned int n_vertex_segments = 0, n_vertex_slaves = 0;
+      bool         free_sides_added = false;
 
       // Search
       std::unique_ptr<SearchTrees> trees;
