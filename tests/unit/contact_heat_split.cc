@@ -43,19 +43,15 @@ main(int argc, char **argv)
   // above (free nodes of mass m), pressed down by q and pulled along by
   // p = 2 mu q per node over a fifth of the face.
   const double              h = 30e-6, mu = 0.3, m = 1e-7, q = 1., dt = 1e-9;
-  std::vector<unsigned int> face_dofs = {0, 1, 2, 3, 4, 5, 6, 7};
-  std::vector<double>       tangent = {h, 0}, weight = {0.5 * h},
-                      vertices     = {0, 0, h, 0};
-  std::vector<unsigned char> type  = {pbx::Cohesive::interface};
-  std::vector<int>           cells = {0, -1};
-  MeshView                   view;
-  view.n_faces          = 1;
-  view.face_dofs        = face_dofs.data();
-  view.face_tangent     = tangent.data();
-  view.face_weight      = weight.data();
-  view.face_type        = type.data();
-  view.face_vertices    = vertices.data();
-  view.face_cells       = cells.data();
+  contact_tests::FaceArrays faces;
+  faces.face_dofs     = {0, 1, 2, 3, 4, 5, 6, 7};
+  faces.face_tangent  = {h, 0};
+  faces.face_weight   = {0.5 * h};
+  faces.face_vertices = {0, 0, h, 0};
+  faces.face_type     = {pbx::Cohesive::interface};
+  faces.face_cells    = {0, -1};
+  MeshView view;
+  faces.point(view);
   view.first_grain_cell = 1; // cell 0 is binder
   view.side_length      = h;
   view.element_size     = h;

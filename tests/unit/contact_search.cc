@@ -480,15 +480,12 @@ main(int argc, char **argv)
                                          -a, a,  -a, -a, 0, 0}; // D
     // per face: a = V and b, the minus and the plus cell, and the nodes
     // of b in each
-    const double              b_of[4][2] = {{a, -a}, {a, a}, {-a, a}, {-a, -a}};
-    const unsigned int        minus[4]   = {0, 1, 2, 3};
-    const unsigned int        plus[4]    = {1, 2, 3, 0};
-    const unsigned int        b_minus[4] = {1, 1, 1, 1};
-    const unsigned int        b_plus[4]  = {0, 0, 0, 0};
-    std::vector<unsigned int> face_dofs;
-    std::vector<double>       face_tangent, face_weight, face_vertices;
-    std::vector<int>          face_cells;
-    std::vector<unsigned char> face_type(4, pbx::Cohesive::matrix);
+    const double       b_of[4][2] = {{a, -a}, {a, a}, {-a, a}, {-a, -a}};
+    const unsigned int minus[4]   = {0, 1, 2, 3};
+    const unsigned int plus[4]    = {1, 2, 3, 0};
+    const unsigned int b_minus[4] = {1, 1, 1, 1};
+    const unsigned int b_plus[4]  = {0, 0, 0, 0};
+    FaceArrays         faces;
     for (unsigned int k = 0; k < 4; ++k)
       {
         const unsigned int nodes[4] = {6 * minus[k] + 4,
@@ -496,21 +493,18 @@ main(int argc, char **argv)
                                        6 * minus[k] + 2 * b_minus[k],
                                        6 * plus[k] + 2 * b_plus[k]};
         for (const unsigned int d : nodes)
-          face_dofs.insert(face_dofs.end(), {d, d + 1});
-        face_tangent.insert(face_tangent.end(), {b_of[k][0], b_of[k][1]});
-        face_weight.push_back(0.5 * std::sqrt(2.) * a);
-        face_vertices.insert(face_vertices.end(),
-                             {0., 0., b_of[k][0], b_of[k][1]});
-        face_cells.insert(face_cells.end(), {int(minus[k]), int(plus[k])});
+          faces.face_dofs.insert(faces.face_dofs.end(), {d, d + 1});
+        faces.face_tangent.insert(faces.face_tangent.end(),
+                                  {b_of[k][0], b_of[k][1]});
+        faces.face_weight.push_back(0.5 * std::sqrt(2.) * a);
+        faces.face_vertices.insert(faces.face_vertices.end(),
+                                   {0., 0., b_of[k][0], b_of[k][1]});
+        faces.face_type.push_back(pbx::Cohesive::matrix);
+        faces.face_cells.insert(faces.face_cells.end(),
+                                {int(minus[k]), int(plus[k])});
       }
     MeshView view;
-    view.n_faces          = 4;
-    view.face_dofs        = face_dofs.data();
-    view.face_tangent     = face_tangent.data();
-    view.face_weight      = face_weight.data();
-    view.face_type        = face_type.data();
-    view.face_vertices    = face_vertices.data();
-    view.face_cells       = face_cells.data();
+    faces.point(view);
     view.n_cells          = 4;
     view.cell_dofs        = cell_dofs.data();
     view.cell_vertices    = cell_vertices.data();

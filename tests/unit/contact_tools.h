@@ -33,6 +33,28 @@ namespace contact_tests
                        converged ? 1e-12 : ContactLaws::default_tolerance);
   }
 
+  /** Faces in the layout of MeshView. */
+  struct FaceArrays
+  {
+    std::vector<unsigned int>  face_dofs;
+    std::vector<double>        face_tangent, face_weight, face_vertices;
+    std::vector<unsigned char> face_type;
+    std::vector<int>           face_cells;
+
+    /** Point the faces of @p view at these. */
+    void
+    point(MeshView &view) const
+    {
+      view.n_faces       = face_weight.size();
+      view.face_dofs     = face_dofs.data();
+      view.face_tangent  = face_tangent.data();
+      view.face_weight   = face_weight.data();
+      view.face_type     = face_type.data();
+      view.face_vertices = face_vertices.data();
+      view.face_cells    = face_cells.data();
+    }
+  };
+
   /**
    * n horizontal faces of length h along y = 0 of a periodic strip of
    * length n h; face k owns the dofs 8k .. 8k+7 in the FlatMesh order
@@ -40,13 +62,9 @@ namespace contact_tests
    * strip is turned by that angle about the origin (the minus side on the
    * right of the tangent), and with @p periodic false it has ends.
    */
-  struct Strip
+  struct Strip : FaceArrays
   {
-    std::vector<unsigned int>  face_dofs;
-    std::vector<double>        face_tangent, face_weight, face_vertices;
-    std::vector<unsigned char> face_type;
-    std::vector<int>           face_cells;
-    MeshView                   view;
+    MeshView view;
 
     Strip(const unsigned int  n,
           const double        h,
@@ -67,13 +85,7 @@ namespace contact_tests
           face_type.push_back(type);
           face_cells.insert(face_cells.end(), {int(k), -1});
         }
-      view.n_faces          = n;
-      view.face_dofs        = face_dofs.data();
-      view.face_tangent     = face_tangent.data();
-      view.face_weight      = face_weight.data();
-      view.face_type        = face_type.data();
-      view.face_vertices    = face_vertices.data();
-      view.face_cells       = face_cells.data();
+      point(view);
       view.first_grain_cell = type == pbx::Cohesive::matrix ? n : 0;
       view.side_length      = n * h;
       view.element_size     = h;
