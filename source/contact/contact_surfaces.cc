@@ -98,6 +98,31 @@ namespace pbx
         return Box(Point(std::min(x1, x2) + dx - r, std::min(y1, y2) - r),
                    Point(std::max(x1, x2) + dx + r, std::max(y1, y2) + r));
       }
+
+      /**
+       * Twice the signed areas of the triangles that (xs, ys) makes with
+       * the sides 1-2, 2-3 and 3-1 of the counter-clockwise triangle
+       * (x1, y1), (x2, y2), (x3, y3): all three positive for a point inside.
+       * For doubles and for Lanes (the same operations in both).
+       */
+      template <typename T>
+      inline void
+      side_areas(const T &x1,
+                 const T &y1,
+                 const T &x2,
+                 const T &y2,
+                 const T &x3,
+                 const T &y3,
+                 const T &xs,
+                 const T &ys,
+                 T       &c1,
+                 T       &c2,
+                 T       &c3)
+      {
+        c1 = (x2 - x1) * (ys - y1) - (y2 - y1) * (xs - x1);
+        c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
+        c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
+      }
     } // namespace
 
 
@@ -772,9 +797,7 @@ namespace pbx
         {
           live_slaves.clear();
           for (unsigned int s = 0; s < slaves.size(); ++s)
-            if (slaves[s].dofs[0] < n_owned &&
-                (slaves[s].pair == invalid ||
-                 (pair_flags[slaves[s].pair] & released_flag)))
+            if (slaves[s].dofs[0] < n_owned && live(slaves[s]))
               live_slaves.push_back(s);
           live_slaves_stale = false;
         }
@@ -917,9 +940,8 @@ namespace pbx
               // inside the cell (counter-clockwise x1, x2, x3)? (false for a
               // segment without a cell: its apex is NaN)
               const Lanes x3 = a[0] + sh, y3 = a[1];
-              const Lanes c1 = ex * ry - ey * rx;
-              const Lanes c2 = (x3 - x2) * (ys_ - y2) - (y3 - y2) * (xs_ - x2);
-              const Lanes c3 = (x1 - x3) * (ys_ - y3) - (y1 - y3) * (xs_ - x3);
+              Lanes       c1, c2, c3;
+              side_areas(x1, y1, x2, y2, x3, y3, xs_, ys_, c1, c2, c3);
               store_lanes(inside_c1 + b,
                           (f < none) & (c1 > 0.) & (c2 > 0.) & (c3 > 0.) ?
                             c1 :
@@ -1114,6 +1136,19 @@ namespace pbx
                          by_slave);
     }
 
+    bool
+    ContactSurfaces::live(const Slave &slave) const
+    {
+      return slave.pair == invalid || (pair_flags[slave.pair] & released_flag);
+    }
+
+    bool
+    ContactSurfaces::held(const Slave &slave) const
+    {
+      return slave.pair != invalid && (pair_flags[slave.pair] & failed_flag) &&
+             !(pair_flags[slave.pair] & released_flag);
+    }
+
     void
     ContactSurfaces::collect_vertex_constraints(const StepState &state)
     {
@@ -1125,10 +1160,6 @@ namespace pbx
       const double *ends  = segment_ends.data();
       const double *apex  = segment_apex.data();
       const double  depth = laws.vertex_depth;
-      const auto    held  = [this](const Slave &e) {
-        return e.pair != invalid && (pair_flags[e.pair] & failed_flag) &&
-               !(pair_flags[e.pair] & released_flag);
-      };
       for (const VertexCandidate &c : vertex_rows)
         {
           // The node is no deeper inside the cell than it is far from the
@@ -1144,14 +1175,10 @@ namespace pbx
           // One contact point per node: none where its other entry is a
           // live slave (which is judged against these segments too), the
           // first entry where both are held.
-          if (sl.twin != invalid)
-            {
-              const Slave &twin = slaves[sl.twin];
-              if (twin.pair == invalid ||
-                  (pair_flags[twin.pair] & released_flag) ||
-                  (sl.twin < c.slave && held(twin)))
-                continue;
-            }
+          if (sl.twin != invalid &&
+              (live(slaves[sl.twin]) ||
+               (sl.twin < c.slave && held(slaves[sl.twin]))))
+            continue;
           // inside the segment's cell (counter-clockwise x1, x2, x3), and
           // deeper than the depth behind the segment?
           const unsigned int k  = c.segment;
@@ -1161,9 +1188,8 @@ namespace pbx
           const double       x1 = ends[4 * k] + sh, y1 = ends[4 * k + 1];
           const double       x2 = ends[4 * k + 2] + sh, y2 = ends[4 * k + 3];
           const double       x3 = apex[2 * k] + sh, y3 = apex[2 * k + 1];
-          const double       c1 = (x2 - x1) * (ys - y1) - (y2 - y1) * (xs - x1);
-          const double       c2 = (x3 - x2) * (ys - y2) - (y3 - y2) * (xs - x2);
-          const double       c3 = (x1 - x3) * (ys - y3) - (y1 - y3) * (xs - x3);
+          double             c1, c2, c3;
+          side_areas(x1, y1, x2, y2, x3, y3, xs, ys, c1, c2, c3);
           if (c1 > 0. && c2 > 0. && c3 > 0. &&
               c1 > depth *
                      std::sqrt((x2 - x1) * (x2 - x1) + (y2 - y1) * (y2 - y1)))

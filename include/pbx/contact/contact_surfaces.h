@@ -573,6 +573,16 @@ namespace pbx
       void
       collect_pair_constraints(const StepState &state);
 
+      /** Whether @p slave can be in contact as a slave: it has no node
+       * pair, or its pair has been released (for good). */
+      bool
+      live(const Slave &slave) const;
+
+      /** Whether the node pair of @p slave has failed and is held as a
+       * pair (not released). */
+      bool
+      held(const Slave &slave) const;
+
       /** Constraints of the active slave nodes. */
       void
       collect_slave_constraints(const StepState &state);
