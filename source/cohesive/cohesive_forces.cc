@@ -34,6 +34,44 @@ namespace pbx
       return initial;
     }
 
+    void
+    CohesiveForces::watch_damage(const Mesh::FlatMesh &mesh,
+                                 const CohesiveLaws   &laws,
+                                 const double          separation)
+    {
+      for (unsigned int t = 0; t < n_interface_types; ++t)
+        {
+          const auto &p = laws.law(t).parameters();
+          watch_lambda[t] =
+            separation / std::max(p.critical_normal_separation,
+                                  p.critical_tangential_separation);
+        }
+      watched.clear();
+      damaged.clear();
+      for (unsigned int k = 0; k < mesh.n_faces; ++k)
+        if (!(std::max(lambda_max[2 * k], lambda_max[2 * k + 1]) >
+              watch_lambda[mesh.face_type[k]]))
+          watched.push_back(k);
+    }
+
+    void
+    CohesiveForces::find_damaged(const Mesh::FlatMesh &mesh)
+    {
+      damaged.clear();
+      // lambda_max never falls: a face reported stays reported, and what is
+      // left is the faces in order.
+      std::size_t n = 0;
+      for (const unsigned int k : watched)
+        {
+          if (std::max(lambda_max[2 * k], lambda_max[2 * k + 1]) >
+              watch_lambda[mesh.face_type[k]])
+            damaged.push_back(k);
+          else
+            watched[n++] = k;
+        }
+      watched.resize(n);
+    }
+
     namespace
     {
       /** Faces ahead whose nodes the face loop asks the cache for: the
@@ -470,6 +508,8 @@ namespace pbx
                 }
             }
         }
+      if (!watched.empty())
+        find_damaged(mesh);
       return e;
     }
 
@@ -583,6 +623,9 @@ namespace pbx
       writer.put(released);
       writer.put(failures);
       writer.put(stiffest);
+      writer.put(watched);
+      writer.put(watch_lambda);
+      writer.put(damaged);
     }
 
     void
@@ -595,6 +638,9 @@ namespace pbx
       reader.get_same_size(released);
       reader.get(failures);
       reader.get(stiffest);
+      reader.get(watched);
+      reader.get(watch_lambda);
+      reader.get(damaged);
     }
   } // namespace Cohesive
 } // namespace pbx

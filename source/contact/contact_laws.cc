@@ -2,6 +2,8 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <limits>
+
 namespace pbx
 {
   namespace Contact
@@ -53,6 +55,34 @@ namespace pbx
         "overlaps are those of the faces' compression under K0, which "
         "intact material has too (m).");
       prm.declare_entry(
+        "Vertex holds before failure",
+        "false",
+        dealii::Patterns::Bool(),
+        "Whether the holds across vertices (Vertex depth) start before the "
+        "faces fail: a face joins them once one of its node pairs may have "
+        "separated by more than Damaged separation, its pairs still "
+        "carrying the cohesive law. Off (contact on failed faces only, as "
+        "the paper describes it): a face slides by up to Delta_tc (5-10 um) "
+        "before it fails, the nodes at its ends enter the cells across its "
+        "vertices by as much, and those overlaps, held as they are when the "
+        "faces fail, make the softening of confined runs. On: cells do not "
+        "pass through each other, but a crack that zigzags along the mesh "
+        "cannot slide to failure in compression without opening, and almost "
+        "no face fails (doc/contact.md, \"Overlaps made before failure\"; "
+        "contact then costs several times as much) (true/false).");
+      prm.declare_entry(
+        "Damaged separation",
+        "2.5e-7",
+        dealii::Patterns::Double(0),
+        "With Vertex holds before failure, the separation of a node pair "
+        "from which its face joins the holds across vertices, judged from "
+        "its damage as lambda_max max(Delta_nc, Delta_tc). The default is a "
+        "quarter of Vertex depth: a node deeper than the depth inside a "
+        "cell across a vertex has separated from that cell's node there by "
+        "more than the depth along every chain of faces around the vertex "
+        "between the two, so by more than a quarter of it at one face of a "
+        "chain of up to four (m).");
+      prm.declare_entry(
         "Sweeps",
         "8",
         dealii::Patterns::Integer(1, 50),
@@ -84,12 +114,15 @@ namespace pbx
     ContactLaws::ContactLaws(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Contact");
-      enabled       = prm.get_bool("Enabled");
-      search_margin = prm.get_double("Search margin");
-      release_slip  = prm.get_double("Release slip");
-      vertex_depth  = prm.get_double("Vertex depth");
-      sweeps        = prm.get_integer("Sweeps");
-      tolerance     = prm.get_double("Tolerance");
+      enabled            = prm.get_bool("Enabled");
+      search_margin      = prm.get_double("Search margin");
+      release_slip       = prm.get_double("Release slip");
+      vertex_depth       = prm.get_double("Vertex depth");
+      damaged_separation = prm.get_bool("Vertex holds before failure") ?
+                             prm.get_double("Damaged separation") :
+                             std::numeric_limits<double>::infinity();
+      sweeps             = prm.get_integer("Sweeps");
+      tolerance          = prm.get_double("Tolerance");
       for (unsigned int t = 0; t < Cohesive::n_interface_types; ++t)
         {
           prm.enter_subsection(subsection_names[t]);

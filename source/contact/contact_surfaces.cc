@@ -474,7 +474,7 @@ namespace pbx
     void
     ContactSurfaces::register_pending(const double *u)
     {
-      if (pending.empty())
+      if (pending.empty() && pending_damaged.empty())
         return;
       const unsigned int first_segment = segments.size();
       const unsigned int first_slave   = slaves.size();
@@ -492,6 +492,10 @@ namespace pbx
           pair_flags[2 * it->second + entry % 2] |= failed_flag;
         }
       pending.clear();
+      for (const unsigned int k : pending_damaged)
+        if (face_index.find(k) == face_index.end())
+          register_face(k);
+      pending_damaged.clear();
       if (segments.size() == first_segment)
         return;
       {
@@ -1145,7 +1149,10 @@ namespace pbx
     bool
     ContactSurfaces::held(const Slave &slave) const
     {
-      return slave.pair != invalid && (pair_flags[slave.pair] & failed_flag) &&
+      // (With the holds before failure, every pair of a face set up.)
+      return slave.pair != invalid &&
+             (std::isfinite(laws.damaged_separation) ||
+              (pair_flags[slave.pair] & failed_flag)) &&
              !(pair_flags[slave.pair] & released_flag);
     }
 
@@ -1270,11 +1277,17 @@ namespace pbx
     void
     ContactSurfaces::exchange_failures(const MPI_Comm comm)
     {
+      // 4 key + pair for a failed pair, 4 key + 2 for a damaged face.
       std::vector<std::uint64_t> keys;
       if (mesh.face_key != nullptr)
-        for (const unsigned int entry : pending)
-          if (entry / 2 < mesh.n_faces)
-            keys.push_back(2 * mesh.face_key[entry / 2] + entry % 2);
+        {
+          for (const unsigned int entry : pending)
+            if (entry / 2 < mesh.n_faces)
+              keys.push_back(4 * mesh.face_key[entry / 2] + entry % 2);
+          for (const unsigned int k : pending_damaged)
+            if (k < mesh.n_faces)
+              keys.push_back(4 * mesh.face_key[k] + 2);
+        }
       if (dealii::Utilities::MPI::sum(static_cast<unsigned int>(keys.size()),
                                       comm) == 0)
         return;
@@ -1284,9 +1297,14 @@ namespace pbx
         if (p != me)
           for (const std::uint64_t key : all[p])
             {
-              const auto it = ghost_of_key.find(key / 2);
-              if (it != ghost_of_key.end())
-                pending.push_back(2 * (mesh.n_faces + it->second) + key % 2);
+              const auto it = ghost_of_key.find(key / 4);
+              if (it == ghost_of_key.end())
+                continue;
+              const unsigned int k = mesh.n_faces + it->second;
+              if (key % 4 == 2)
+                pending_damaged.push_back(k);
+              else
+                pending.push_back(2 * k + key % 4);
             }
     }
 
@@ -1663,6 +1681,7 @@ namespace pbx
       // constraints, the slot copies of u, v and the impulses (gather_slots()),
       // the step's ledger and heat.
       archive(s.pending);
+      archive(s.pending_damaged);
       archive(s.face_index);
       archive(s.pair_dofs);
       archive(s.pair_tangent);

@@ -10,6 +10,7 @@
 #include <deal.II/base/utilities.h>
 #include <deal.II/fe/fe_simplex_p.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <sys/resource.h>
@@ -373,8 +374,16 @@ namespace pbx
       energy_local.initial_fracture =
         cohesive_forces.initialize(mesh, *cohesive);
       if (contact)
-        for (const auto &[k, pair] : cohesive_forces.new_failures())
-          contact->register_failed_pair(k, pair);
+        {
+          for (const auto &[k, pair] : cohesive_forces.new_failures())
+            contact->register_failed_pair(k, pair);
+          // Faces join the holds across vertices before they fail
+          // (doc/contact.md, "Overlaps made before failure").
+          if (std::isfinite(contact_laws->damaged_separation))
+            cohesive_forces.watch_damage(mesh,
+                                         *cohesive,
+                                         contact_laws->damaged_separation);
+        }
 
       // Stable step from the bulk and the cohesive stiffness.
       std::array<PhaseStiffness, 2> stiffness;

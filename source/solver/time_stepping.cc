@@ -252,15 +252,20 @@ namespace pbx
         reduction_seconds;
 
       // Cohesive faces (Cohesive::CohesiveForces); the pairs that failed
-      // are handed over to contact.
+      // are handed over to contact, and the faces damaged enough for the
+      // holds across vertices are set up there.
       const auto faces =
         model.cohesive_forces->add_forces<with_energy>(mesh,
                                                        *model.cohesive,
                                                        u,
                                                        f);
       if (model.contact)
-        for (const auto &[k, pair] : model.cohesive_forces->new_failures())
-          model.contact->register_failed_pair(k, pair);
+        {
+          for (const auto &[k, pair] : model.cohesive_forces->new_failures())
+            model.contact->register_failed_pair(k, pair);
+          for (const unsigned int k : model.cohesive_forces->new_damaged())
+            model.contact->register_damaged_face(k);
+        }
       ledger.contact_loss += faces.released + faces.crossing_loss;
       if (with_energy)
         ledger.cohesive_recoverable = faces.recoverable;

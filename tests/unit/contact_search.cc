@@ -513,14 +513,29 @@ main(int argc, char **argv)
     view.element_size     = h;
     view.periodic         = false;
     // A's node is 0.05 h / sqrt(2) = 1.06 um deep behind C's sides.
+    // faces: failed, damaged (set up with their pairs intact, with the
+    // holds before failure) or damaged with failed faces only held
+    enum Faces
+    {
+      failed,
+      damaged,
+      damaged_failed_only
+    };
     const auto enter = [&](const double  depth,
                            double       &moved,
                            unsigned int &contacts,
-                           double       &loss_ratio) {
+                           double       &loss_ratio,
+                           const Faces   state = failed) {
       ContactLaws laws  = laws_with(0.);
       laws.vertex_depth = depth;
+      if (state == damaged)
+        laws.damaged_separation = 0.25 * depth;
       ContactSurfaces contact(laws, view);
-      register_all(contact, 4);
+      if (state == failed)
+        register_all(contact, 4);
+      else
+        for (unsigned int face = 0; face < 4; ++face)
+          contact.register_damaged_face(face);
       OneCorrection step(24, m, dt);
       for (unsigned int i = 0; i < 24; ++i)
         step.inverse_mass[i] = i == 4 || i == 5 ? 1 / m : 0.;
@@ -541,8 +556,11 @@ main(int argc, char **argv)
       contacts   = stats.closed_pairs + stats.closed_slaves;
       loss_ratio = contact.step_ledger().normal_loss / lost;
       std::cout << "A's node at V 1.06 um inside C, which meets A there only, "
-                << "vertex depth " << depth * 1e6 << " um: moved by "
-                << rounded(moved, 3)
+                << "vertex depth " << depth * 1e6 << " um, faces "
+                << (state == failed ? "failed" : "damaged")
+                << (state == damaged_failed_only ? " (failed faces only held)" :
+                                                   "")
+                << ": moved by " << rounded(moved, 3)
                 << " x the approach; node pairs in contact "
                 << stats.closed_pairs << ", node-to-segment contacts "
                 << stats.closed_slaves << "\n";
@@ -563,6 +581,24 @@ main(int argc, char **argv)
     enter(2e-6, moved_shallow, contacts_shallow, ratio_shallow);
     check(std::abs(moved_shallow - 1) < 1e-9 && contacts_shallow == 0,
           "shallower than the vertex depth: not held");
+    // The same with the four faces damaged, not failed: their pairs carry
+    // the cohesive law, not contact, and with the holds before failure the
+    // nodes at V are held across the vertex all the same; without, nothing
+    // holds them (the node enters C by the whole approach).
+    enter(0.5e-6, moved, contacts, loss_ratio, damaged);
+    std::cout << "normal loss / kinetic energy lost " << rounded(loss_ratio, 9)
+              << "\n";
+    check(moved <= 1e-9 && moved > -1e-2 && contacts == 4 &&
+            std::abs(loss_ratio - 1) < 1e-9,
+          "damaged faces held across the vertex before they fail, as failed "
+          "ones");
+    enter(0.5e-6,
+          moved_shallow,
+          contacts_shallow,
+          ratio_shallow,
+          damaged_failed_only);
+    check(std::abs(moved_shallow - 1) < 1e-9 && contacts_shallow == 0,
+          "failed faces only: damaged ones not held");
   }
   return pbx_tests::exit_code();
 }

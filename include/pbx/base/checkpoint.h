@@ -47,8 +47,10 @@ namespace pbx
      * the support planes keep how far the nodes they do not check are; 5:
      * the binder history in blocks of cells, value by value; 6: the history
      * rows keep the cells' area change; 7: the cohesive faces keep which
-     * failed pairs contact released, contact the face of each pair. */
-    constexpr unsigned int format_version = 7;
+     * failed pairs contact released, contact the face of each pair; 8: the
+     * faces watched for the holds across vertices before failure and the
+     * damaged faces pending. */
+    constexpr unsigned int format_version = 8;
 
     /** One process's state, in named parts, as bytes. */
     class Writer

@@ -115,6 +115,29 @@ namespace pbx
                  double               *f);
 
       /**
+       * Report the faces whose pairs may have separated by more than
+       * @p separation (m) in new_damaged(), once each, from the next
+       * add_forces() on: lambda_max max(Delta_nc, Delta_tc) > separation for
+       * one of the pairs (that is at least the largest |Delta| the pair has
+       * reached, less its compression under K0). Contact holds their nodes
+       * across vertices before they fail (doc/contact.md, "Overlaps made
+       * before failure"). Call after initialize(); a checkpoint keeps what
+       * is watched.
+       */
+      void
+      watch_damage(const Mesh::FlatMesh &mesh,
+                   const CohesiveLaws   &laws,
+                   const double          separation);
+
+      /** The faces that watch_damage() found in the last add_forces(), in
+       * the order of the faces. */
+      const std::vector<unsigned int> &
+      new_damaged() const
+      {
+        return damaged;
+      }
+
+      /**
        * Failed pairs keep the compression branch T_n = K0 min(Delta_n, 0)
        * until release_pair() (the class documentation): the normal response
        * of a closed crack when contact is on. Call before the first
@@ -230,6 +253,16 @@ namespace pbx
       std::vector<unsigned char>                         turned_over;
       std::vector<std::pair<unsigned int, unsigned int>> failures;
       std::pair<unsigned int, double> stiffest = {invalid_face, 0.};
+
+      /** The faces watch_damage() has not reported yet, in order, and the
+       * lambda_max beyond which it reports them, per interface type. */
+      std::vector<unsigned int>             watched;
+      std::array<double, n_interface_types> watch_lambda{};
+      std::vector<unsigned int>             damaged;
+
+      /** Move the watched faces past their watch_lambda to damaged. */
+      void
+      find_damaged(const Mesh::FlatMesh &mesh);
 
       /** Failed pairs in compression carry K0 (hold_failed_pairs()). */
       bool hold_failed = false;

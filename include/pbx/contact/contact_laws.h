@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
+#include <limits>
 
 namespace pbx
 {
@@ -71,6 +72,13 @@ namespace pbx
        * the faces' compression under K0, which intact material has too.
        */
       double vertex_depth = 1e-6;
+
+      /**
+       * Separation (m) of a node pair from which its face joins the holds
+       * across vertices before it fails (Cohesive::CohesiveForces::
+       * watch_damage()); infinite (the default): failed faces only.
+       */
+      double damaged_separation = std::numeric_limits<double>::infinity();
 
       /** Largest number of Jacobi sweeps of the impulse corrector per
        * step. */

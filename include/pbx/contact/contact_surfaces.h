@@ -270,6 +270,20 @@ namespace pbx
       }
 
       /**
+       * Set face @p face up as register_failed_pair() does, with its pairs
+       * still intact (call when Cohesive::CohesiveForces::watch_damage()
+       * reports it): its sides are segments and, with
+       * ContactLaws::damaged_separation finite, its nodes are held across
+       * vertices (doc/contact.md, "Overlaps made before failure"). A face
+       * already set up is left as it is.
+       */
+      void
+      register_damaged_face(const unsigned int face)
+      {
+        pending_damaged.push_back(face);
+      }
+
+      /**
        * Failed pairs carry compression as a penalty K0 min(Delta_n, 0) of
        * their interface type (@p stiffness, Pa/m) in the face loop
        * (Cohesive::CohesiveForces::hold_failed_pairs()) until they are
@@ -297,7 +311,8 @@ namespace pbx
       bool
       active() const
       {
-        return !pending.empty() || !face_index.empty();
+        return !pending.empty() || !pending_damaged.empty() ||
+               !face_index.empty();
       }
 
       /**
@@ -683,6 +698,9 @@ namespace pbx
       const double        margin;
 
       std::vector<unsigned int> pending;
+      /** Faces of register_damaged_face() (local numbering, the ghost
+       * layer's after n_faces) not set up yet. */
+      std::vector<unsigned int> pending_damaged;
       /** Ghost face of each key (faces n_faces + g in face_index). */
       std::unordered_map<std::uint64_t, unsigned int> ghost_of_key;
 
