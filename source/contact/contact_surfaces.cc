@@ -685,6 +685,7 @@ namespace pbx
                   {
                     flags[pair] |= released_flag;
                     live_slaves_stale = true;
+                    ++vertex_releases;
                     if (!(flags[pair] & ghost_flag))
                       releases.emplace_back(pair_face[r], pair);
                   }
@@ -708,6 +709,7 @@ namespace pbx
                   // slaves of the partner side, for good.
                   flags[pair] |= released_flag;
                   live_slaves_stale = true;
+                  ++vertex_releases;
                   if (!(flags[pair] & ghost_flag))
                     releases.emplace_back(pair_face[r], pair);
                   continue;
@@ -1167,6 +1169,26 @@ namespace pbx
       const double *ends  = segment_ends.data();
       const double *apex  = segment_apex.data();
       const double  depth = laws.vertex_depth;
+      // Rows of a node done with them for good: its pair released, or its
+      // other entry a live slave (judged against these segments itself).
+      // Late in the default run they were 40 % of the rows, and the ones
+      // that passed the distance test below (a released node has slid away
+      // from the vertex). They go in bulk once enough pairs have been
+      // released since the last time; the others keep their order, so
+      // nothing else changes.
+      if (vertex_releases > std::max<std::size_t>(64, vertex_rows.size() / 256))
+        {
+          const auto done = [this](const VertexCandidate &c) {
+            const Slave &sl = slaves[c.slave];
+            return (pair_flags[sl.pair] & released_flag) ||
+                   (sl.twin != invalid && live(slaves[sl.twin]));
+          };
+          vertex_rows.erase(std::remove_if(vertex_rows.begin(),
+                                           vertex_rows.end(),
+                                           done),
+                            vertex_rows.end());
+          vertex_releases = 0;
+        }
       for (const VertexCandidate &c : vertex_rows)
         {
           // The node is no deeper inside the cell than it is far from the
@@ -1793,6 +1815,7 @@ namespace pbx
       vertex_segments.clear();
       vertex_slaves.clear();
       vertex_rows.clear();
+      vertex_releases   = 0;
       n_vertex_segments = n_vertex_slaves = 0;
       bool with_trees;
       reader.get(with_trees);

@@ -779,6 +779,9 @@ namespace pbx
        * the reference positions as the segments and slaves register
        * (update_vertex_candidates()), so not in a checkpoint. */
       std::vector<VertexCandidate> vertex_rows;
+      /** Pairs released since vertex_rows last dropped the rows of nodes
+       * done with them (collect_vertex_constraints()). */
+      std::size_t vertex_releases = 0;
       /** The segments ending at, and the slaves with a node pair at, each
        * vertex (vertex_key()), and how many segments and slaves are in
        * them. */
