@@ -704,7 +704,8 @@ namespace pbx
       /** Ghost face of each key (faces n_faces + g in face_index). */
       std::unordered_map<std::uint64_t, unsigned int> ghost_of_key;
 
-      /** Receive the failures of the ghost layer's faces that the other
+      /** Receive the failures (and the damaged faces of
+       * register_damaged_face()) of the ghost layer's faces that the other
        * processes registered since the last call (collective). */
       void
       exchange_failures(const MPI_Comm comm);
