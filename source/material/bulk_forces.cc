@@ -1,3 +1,4 @@
+#include <pbx/base/lanes.h>
 #include <pbx/heat/temperature_field.h>
 #include <pbx/material/bulk_forces.h>
 
@@ -74,16 +75,41 @@ namespace pbx
     void
     BulkForces::add_internal_forces(const Mesh::FlatMesh &mesh, double *f) const
     {
-      for (unsigned int c = 0; c < mesh.n_cells; ++c)
+      // Whole blocks of cells in SIMD lanes, each lane by the operations of
+      // one cell, then added to the cells' rows (x of the three nodes, then
+      // y) one cell after the other; the last cells one by one.
+      const unsigned int n_whole = mesh.n_cells / n_lanes * n_lanes;
+      for (unsigned int c0 = 0; c0 < n_whole; c0 += n_lanes)
         {
-          const unsigned int *d  = &mesh.cell_dofs[6 * c];
-          const double       *g  = &mesh.cell_gradients[6 * c];
-          const double       *Pc = &P[4 * c];
-          const double        A  = mesh.cell_area[c];
+          Lanes Pc[4];
+          load_columns(&P[4 * c0], Pc);
+          const Lanes        A = load_lanes(&mesh.cell_area[c0]);
+          const double      *g = &mesh.cell_gradient_lanes[6 * c0];
+          alignas(64) double forces[6][n_lanes];
           for (unsigned int a = 0; a < 3; ++a)
             {
-              f[d[2 * a]] -= A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]);
-              f[d[2 * a + 1]] -= A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]);
+              const Lanes gx = load_lanes(g + n_lanes * (2 * a));
+              const Lanes gy = load_lanes(g + n_lanes * (2 * a + 1));
+              store_lanes(forces[a], A * (Pc[0] * gx + Pc[1] * gy));
+              store_lanes(forces[3 + a], A * (Pc[2] * gx + Pc[3] * gy));
+            }
+          for (unsigned int l = 0; l < n_lanes; ++l)
+            {
+              double *row = f + mesh.cell_row[c0 + l];
+              for (unsigned int k = 0; k < 6; ++k)
+                row[k] -= forces[k][l];
+            }
+        }
+      for (unsigned int c = n_whole; c < mesh.n_cells; ++c)
+        {
+          const double *g   = &mesh.cell_gradients[6 * c];
+          const double *Pc  = &P[4 * c];
+          const double  A   = mesh.cell_area[c];
+          double       *row = f + mesh.cell_row[c];
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              row[a] -= A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]);
+              row[3 + a] -= A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]);
             }
         }
     }

@@ -281,6 +281,8 @@ namespace pbx
             }
         }
 
+      set_up_rows();
+
       std::sort(fixed_dofs.begin(), fixed_dofs.end());
       fixed_dofs.erase(std::unique(fixed_dofs.begin(), fixed_dofs.end()),
                        fixed_dofs.end());
@@ -290,6 +292,37 @@ namespace pbx
       std::sort(top_dofs.begin(), top_dofs.end());
       top_dofs.erase(std::unique(top_dofs.begin(), top_dofs.end()),
                      top_dofs.end());
+    }
+
+    void
+    FlatMesh::set_up_rows()
+    {
+      const auto is_row = [](const unsigned int *d) {
+        for (unsigned int a = 0; a < 3; ++a)
+          for (unsigned int i = 0; i < 2; ++i)
+            if (d[2 * a + i] != d[0] + 3 * i + a)
+              return false;
+        return true;
+      };
+      for (const auto *dofs : {&cell_dofs, &ghost_cell_dofs})
+        for (std::size_t c = 0; c < dofs->size() / 6; ++c)
+          AssertThrow(is_row(&(*dofs)[6 * c]),
+                      dealii::ExcMessage(
+                        "Internal error: the dofs of a cell are not "
+                        "consecutive (x of its three nodes, then y)."));
+      cell_row.resize(n_cells);
+      for (unsigned int c = 0; c < n_cells; ++c)
+        cell_row[c] = cell_dofs[6 * c];
+      const std::size_t n_rounded =
+        (std::size_t(n_cells) + n_lanes - 1) / n_lanes * n_lanes;
+      cell_gradient_lanes.resize(6 * n_rounded);
+      for (std::size_t c = 0; c < n_rounded && n_cells > 0; ++c)
+        {
+          const std::size_t from = std::min<std::size_t>(c, n_cells - 1);
+          for (unsigned int k = 0; k < 6; ++k)
+            cell_gradient_lanes[6 * (c / n_lanes * n_lanes) + n_lanes * k +
+                                c % n_lanes] = cell_gradients[6 * from + k];
+        }
     }
 
     void

@@ -70,14 +70,15 @@ namespace pbx
       {
         std::swap(F, F_old);
         Deformation result;
-        // The displacements and gradients of a block of cells one by one
+        // The displacements of a block of cells one by one from their rows
         // (gathers cost more than scalar loads), then F and the bound in
-        // lanes, each lane by the operations of one cell; the block's
-        // first inverted cell and largest bound in the order of the cells.
-        // The copies of a whole block come first, so that the lanes' loads
-        // do not wait on the stores just made.
+        // lanes, each lane by the operations of one cell, the gradients
+        // read in lanes (cell_gradient_lanes); the block's first inverted
+        // cell and largest bound in the order of the cells. The copies of a
+        // whole block come first, so that the lanes' loads do not wait on
+        // the stores just made.
         constexpr unsigned int block = 8 * n_lanes;
-        alignas(64) double     ud[6][block], gd[6][block];
+        alignas(64) double     ud[6][block];
         alignas(64) double     Fb[4][block], J[block], w2[block];
         for (unsigned int first = 0; first < mesh.n_cells; first += block)
           {
@@ -87,22 +88,23 @@ namespace pbx
               (n_block + n_lanes - 1) / n_lanes * n_lanes;
             for (unsigned int i = 0; i < n_rounded; ++i)
               {
-                const unsigned int  c = first + std::min(i, n_block - 1);
-                const unsigned int *d = &mesh.cell_dofs[6 * c];
-                const double       *g = &mesh.cell_gradients[6 * c];
-                for (unsigned int k = 0; k < 6; ++k)
+                const unsigned int c = first + std::min(i, n_block - 1);
+                // (x0 x1 x2 y0 y1 y2) to (x0 y0 x1 y1 x2 y2)
+                const double *row = u + mesh.cell_row[c];
+                for (unsigned int a = 0; a < 3; ++a)
                   {
-                    ud[k][i] = u[d[k]];
-                    gd[k][i] = g[k];
+                    ud[2 * a][i]     = row[a];
+                    ud[2 * a + 1][i] = row[3 + a];
                   }
               }
+            const double *gradients = &mesh.cell_gradient_lanes[6 * first];
             for (unsigned int i0 = 0; i0 < n_rounded; i0 += n_lanes)
               {
                 Lanes ua[6], g[6];
                 for (unsigned int k = 0; k < 6; ++k)
                   {
                     ua[k] = load_lanes(ud[k] + i0);
-                    g[k]  = load_lanes(gd[k] + i0);
+                    g[k]  = load_lanes(gradients + 6 * i0 + n_lanes * k);
                   }
                 const Lanes Fl[4] = {1. + ua[0] * g[0] + ua[2] * g[2] +
                                        ua[4] * g[4],

@@ -1,6 +1,8 @@
 #ifndef pbx_mesh_flat_mesh_h
 #define pbx_mesh_flat_mesh_h
 
+#include <pbx/base/lanes.h>
+
 #include <deal.II/base/partitioner.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/la_parallel_vector.h>
@@ -58,6 +60,31 @@ namespace pbx
       std::vector<double> cell_vertices;
       /** active_cell_index() of the deal.II cell, for cell data output. */
       std::vector<unsigned int> cell_active_index;
+      /**
+       * First local index of each cell's row. The six dofs of a cell are
+       * consecutive entries of the vectors, x of its three nodes, then y
+       * (FE_SimplexDGP numbers a cell's dofs in a row, component by
+       * component): cell_dofs[6 c + 2 a + i] = cell_row[c] + 3 i + a, which
+       * set_up_rows() checks. The loops over the cells read and write u and f
+       * through it.
+       */
+      std::vector<unsigned int> cell_row;
+      /**
+       * cell_gradients in blocks of n_lanes cells, for the loops in SIMD
+       * lanes: value k of cell c at 6 n_lanes (c / n_lanes) + n_lanes k + c
+       * % n_lanes, so that the block of cells from c0 (a multiple of n_lanes)
+       * has value k at 6 c0 + n_lanes k. The last block is filled up with its
+       * last cell.
+       */
+      std::vector<double> cell_gradient_lanes;
+
+      /**
+       * cell_row and cell_gradient_lanes from cell_dofs and cell_gradients
+       * (called by build()). Throws if the dofs of a cell, owned or ghost,
+       * are not a row.
+       */
+      void
+      set_up_rows();
 
       // ---- cohesive faces computed by this process ----
       unsigned int n_faces = 0;
