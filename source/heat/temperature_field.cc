@@ -285,8 +285,8 @@ namespace pbx
             }
           // -K_ab = -k A grad N_a . grad N_b for the pairs (0,1), (1,2),
           // (2,0).
-          const double *g  = &flat_mesh.cell_gradients[6 * c];
-          const double  kA = prm.conductivity[phase] * flat_mesh.cell_area[c];
+          const auto   g  = flat_mesh.cell_gradients(c);
+          const double kA = prm.conductivity[phase] * flat_mesh.cell_area[c];
           for (unsigned int a = 0; a < 3; ++a)
             {
               const unsigned int b = (a + 1) % 3;

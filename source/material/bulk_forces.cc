@@ -102,7 +102,7 @@ namespace pbx
         }
       for (unsigned int c = n_whole; c < mesh.n_cells; ++c)
         {
-          const double *g   = &mesh.cell_gradients[6 * c];
+          const auto    g   = mesh.cell_gradients(c);
           const double *Pc  = &P[4 * c];
           const double  A   = mesh.cell_area[c];
           double       *row = f + mesh.cell_row[c];

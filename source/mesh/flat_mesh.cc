@@ -85,6 +85,7 @@ namespace pbx
                        });
       n_cells = owned.size();
       std::map<dealii::CellId, unsigned int> flat_index;
+      std::vector<double>                    gradients;
       phase_begin = {{0, 0, n_cells}};
       for (unsigned int c = 0; c < n_cells; ++c)
         {
@@ -109,8 +110,8 @@ namespace pbx
           for (unsigned int a = 0; a < 3; ++a)
             {
               const dealii::Point<2> &Xb = X[(a + 1) % 3], &Xc = X[(a + 2) % 3];
-              cell_gradients.push_back((Xb[1] - Xc[1]) / two_area);
-              cell_gradients.push_back((Xc[0] - Xb[0]) / two_area);
+              gradients.push_back((Xb[1] - Xc[1]) / two_area);
+              gradients.push_back((Xc[0] - Xb[0]) / two_area);
               cell_vertices.push_back(X[a][0]);
               cell_vertices.push_back(X[a][1]);
               longest = std::max(longest, Xb.distance(Xc));
@@ -281,6 +282,7 @@ namespace pbx
             }
         }
 
+      set_cell_gradients(gradients);
       set_up_rows();
 
       std::sort(fixed_dofs.begin(), fixed_dofs.end());
@@ -313,6 +315,14 @@ namespace pbx
       cell_row.resize(n_cells);
       for (unsigned int c = 0; c < n_cells; ++c)
         cell_row[c] = cell_dofs[6 * c];
+    }
+
+    void
+    FlatMesh::set_cell_gradients(const std::vector<double> &gradients)
+    {
+      AssertThrow(gradients.size() == 6 * std::size_t(n_cells),
+                  dealii::ExcMessage("Internal error: six gradient values "
+                                     "per cell expected."));
       const std::size_t n_rounded =
         (std::size_t(n_cells) + n_lanes - 1) / n_lanes * n_lanes;
       cell_gradient_lanes.resize(6 * n_rounded);
@@ -321,7 +331,7 @@ namespace pbx
           const std::size_t from = std::min<std::size_t>(c, n_cells - 1);
           for (unsigned int k = 0; k < 6; ++k)
             cell_gradient_lanes[6 * (c / n_lanes * n_lanes) + n_lanes * k +
-                                c % n_lanes] = cell_gradients[6 * from + k];
+                                c % n_lanes] = gradients[6 * from + k];
         }
     }
 

@@ -78,7 +78,7 @@ namespace pbx
              ++c)
           {
             const double omega2 =
-              element_eigenvalue(&mesh.cell_gradients[6 * c],
+              element_eigenvalue(mesh.cell_gradients(c).data(),
                                  mesh.cell_area[c],
                                  phases[p]);
             omega2_bulk = std::max(omega2_bulk, omega2);

@@ -32,8 +32,8 @@ namespace pbx
       inverse_gradient2.resize(flat_mesh.n_cells);
       for (unsigned int c = 0; c < flat_mesh.n_cells; ++c)
         {
-          const double *g       = &flat_mesh.cell_gradients[6 * c];
-          double        largest = 0;
+          const auto g       = flat_mesh.cell_gradients(c);
+          double     largest = 0;
           for (unsigned int a = 0; a < 3; ++a)
             largest =
               std::max(largest,

@@ -27,8 +27,8 @@ main()
   std::cout << std::setprecision(8);
   const double        h = 30e-6;
   pbx::Mesh::FlatMesh mesh;
-  mesh.n_cells        = 1;
-  mesh.cell_gradients = {-1 / h, -1 / h, 1 / h, 0, 0, 1 / h};
+  mesh.n_cells = 1;
+  mesh.set_cell_gradients({-1 / h, -1 / h, 1 / h, 0, 0, 1 / h});
   StableTimeStep reference;
   reference.bulk         = 3e-9;
   reference.cohesive     = 0.7e-9;
@@ -80,7 +80,7 @@ main()
   const unsigned int  n_cells = 11;
   pbx::Mesh::FlatMesh cells;
   cells.n_cells = n_cells;
-  std::vector<double> cell_omega2;
+  std::vector<double> cell_omega2, gradients;
   for (unsigned int c = 0; c < n_cells; ++c)
     {
       // counterclockwise: (0, 0), (h, y1), (x2, h)
@@ -88,15 +88,16 @@ main()
       const double x2 = h * (random() - 0.5), y2 = h;
       const double two_area = x1 * y2 - x2 * y1;
       // grad N_a = perp(X_c - X_b) / (2 A), (a, b, c) cyclic
-      cells.cell_gradients.insert(cells.cell_gradients.end(),
-                                  {(y1 - y2) / two_area,
-                                   (x2 - x1) / two_area,
-                                   y2 / two_area,
-                                   -x2 / two_area,
-                                   -y1 / two_area,
-                                   x1 / two_area});
+      gradients.insert(gradients.end(),
+                       {(y1 - y2) / two_area,
+                        (x2 - x1) / two_area,
+                        y2 / two_area,
+                        -x2 / two_area,
+                        -y1 / two_area,
+                        x1 / two_area});
       cell_omega2.push_back(omega2_0 * (0.5 + random()));
     }
+  cells.set_cell_gradients(gradients);
   StepSizeControl lanes_control;
   lanes_control.initialize(cells,
                            reference,
@@ -121,7 +122,7 @@ main()
             for (unsigned int k = 0; k < 4; ++k)
               Fd[k][l] = Fc[std::min(l, n - 1)][k];
             for (unsigned int k = 0; k < 6; ++k)
-              gd[k][l] = cells.cell_gradients[6 * c + k];
+              gd[k][l] = cells.cell_gradients(c)[k];
           }
         pbx::Lanes F[4], g[6];
         for (unsigned int k = 0; k < 4; ++k)

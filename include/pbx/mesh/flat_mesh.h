@@ -50,8 +50,6 @@ namespace pbx
       std::array<unsigned int, 3> phase_begin = {{0, 0, 0}};
       /** 6 per cell: (ux, uy) local indices of its three nodes. */
       std::vector<unsigned int> cell_dofs;
-      /** 6 per cell: (dN_a/dX, dN_a/dY) of its three nodes (1/m). */
-      std::vector<double> cell_gradients;
       /** Reference area (m^2). */
       std::vector<double> cell_area;
       /** Smallest altitude of the triangle (m). */
@@ -70,18 +68,36 @@ namespace pbx
        */
       std::vector<unsigned int> cell_row;
       /**
-       * cell_gradients in blocks of n_lanes cells, for the loops in SIMD
-       * lanes: value k of cell c at 6 n_lanes (c / n_lanes) + n_lanes k + c
-       * % n_lanes, so that the block of cells from c0 (a multiple of n_lanes)
+       * The shape gradients (dN_a/dX, dN_a/dY) of the three nodes of each
+       * cell (1/m), in blocks of n_lanes cells for the loops in SIMD lanes:
+       * value k of cell c at 6 n_lanes (c / n_lanes) + n_lanes k + c %
+       * n_lanes, so that the block of cells from c0 (a multiple of n_lanes)
        * has value k at 6 c0 + n_lanes k. The last block is filled up with its
-       * last cell.
+       * last cell. set_cell_gradients() writes them, cell_gradients() reads
+       * one cell's.
        */
       std::vector<double> cell_gradient_lanes;
 
+      /** The six gradient values of cell @p c, (dN_a/dX, dN_a/dY) for a =
+       * 0, 1, 2 (1/m). */
+      std::array<double, 6>
+      cell_gradients(const unsigned int c) const
+      {
+        const double *block = &cell_gradient_lanes[6 * (c / n_lanes * n_lanes)];
+        std::array<double, 6> g;
+        for (unsigned int k = 0; k < 6; ++k)
+          g[k] = block[n_lanes * k + c % n_lanes];
+        return g;
+      }
+
+      /** cell_gradient_lanes from @p gradients, six per cell (n_cells
+       * cells) in the order of cell_gradients(). */
+      void
+      set_cell_gradients(const std::vector<double> &gradients);
+
       /**
-       * cell_row and cell_gradient_lanes from cell_dofs and cell_gradients
-       * (called by build()). Throws if the dofs of a cell, owned or ghost,
-       * are not a row.
+       * cell_row from cell_dofs (called by build()). Throws if the dofs of a
+       * cell, owned or ghost, are not a row.
        */
       void
       set_up_rows();

@@ -82,9 +82,9 @@ namespace pbx
       double
       ratio(const unsigned int c, const double *Fc) const
       {
-        const double *g       = &mesh->cell_gradients[6 * c];
-        const double  inv_J   = 1. / (Fc[0] * Fc[3] - Fc[1] * Fc[2]);
-        double        largest = 0;
+        const auto   g       = mesh->cell_gradients(c);
+        const double inv_J   = 1. / (Fc[0] * Fc[3] - Fc[1] * Fc[2]);
+        double       largest = 0;
         for (unsigned int a = 0; a < 3; ++a)
           {
             // F^-T grad N = [[F_yy, -F_yx], [-F_xy, F_xx]] grad N / J
