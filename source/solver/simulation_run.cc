@@ -68,10 +68,8 @@ namespace pbx
     {
       // This process's share, then one reduction.
       Energies e;
-      e.external_work = energy_local.external_work;
-      const double *v = stepping.velocity().begin();
-      for (std::size_t i = 0; i < mesh.inverse_mass.size(); ++i)
-        e.kinetic += 0.5 * v[i] * v[i] / mesh.inverse_mass[i];
+      e.external_work        = energy_local.external_work;
+      e.kinetic              = stepping.kinetic_energy();
       e.strain_energy        = bulk_forces.strain_energy(mesh);
       e.cohesive_recoverable = energy_local.cohesive_recoverable;
       e.fracture             = cohesive_forces.fracture_energy(mesh, *cohesive);

@@ -124,6 +124,10 @@ namespace pbx
       supports.initialize(mesh, model.side_length, model.element_size);
       top_reaction.assign(mesh.top_dofs.size(), 0);
       top_increment.assign(mesh.top_dofs.size(), 0);
+      prescribed.assign(mesh.inverse_mass.size(), 0);
+      for (const auto *dofs : {&mesh.fixed_dofs, &mesh.top_dofs})
+        for (const unsigned int i : *dofs)
+          prescribed[i] = 1;
       dt = step;
       step_control.initialize(mesh, reference, cell_omega2, dt, safety);
       stats.smallest_step = dt;
@@ -157,6 +161,42 @@ namespace pbx
     {
       current_u.update_ghost_values();
       current_v.update_ghost_values();
+    }
+
+    double
+    TimeStepping::kinetic_energy() const
+    {
+      // The velocities either side of step n, v_n -+ dt/2 M^-1 f_n: their
+      // product is what the central-difference step keeps, so that the
+      // work of the forces and of the contact and support impulses matches
+      // its change exactly (theory.md). The square of v_n alone carries
+      // dt^2 |f|^2 / (8 m) more wherever an impulse, not the forces, keeps
+      // a node from accelerating: at every node a closed crack or a support
+      // holds.
+      const double     *v       = current_v.begin();
+      const double     *f       = current_f.begin();
+      const double     *inverse = model.mesh->inverse_mass.data();
+      const std::size_t n_owned = prescribed.size();
+      const double      half_dt = 0.5 * last_step;
+      double            kinetic = 0;
+      for (std::size_t i = 0; i < n_owned; ++i)
+        {
+          const double dv = prescribed[i] ? 0. : half_dt * f[i] * inverse[i];
+          kinetic += 0.5 * (v[i] - dv) * (v[i] + dv) / inverse[i];
+        }
+      return kinetic - step_change_energy;
+    }
+
+    double
+    TimeStepping::free_force_norm() const
+    {
+      const double *f       = current_f.begin();
+      const double *inverse = model.mesh->inverse_mass.data();
+      double        sum     = 0;
+      for (std::size_t i = 0; i < prescribed.size(); ++i)
+        if (!prescribed[i])
+          sum += f[i] * f[i] * inverse[i];
+      return sum;
     }
 
     double
@@ -305,6 +345,12 @@ namespace pbx
       const double dt =
         remaining < this->dt * (1 + 1e-9) ? remaining : this->dt;
       const double t_new = current_time + dt;
+      // The step's work of the contact impulses is booked with dt on both
+      // sides of its force evaluations (contact.md, "Energy"): a new length
+      // moves dt^2 |f|^2 / (8 m) of the scheme's kinetic energy.
+      if (last_step > 0 && dt != last_step)
+        step_change_energy +=
+          (last_step * last_step - dt * dt) / 8 * free_force_norm();
 
       // v^{n+1/2} = v^n + dt/2 a^n ;  u^{n+1} = u^n + dt v^{n+1/2}
       // and the fastest component, which bounds how far a node moves (in
@@ -380,16 +426,24 @@ namespace pbx
         v[i] = 0;
 
       // Reaction r = m a_prescribed - f on the top; external work by the
-      // trapezoidal rule over the displacement increment.
-      const double a_top = loading.acceleration(t_new);
-      const double v_top = loading.velocity(t_new);
-      double       work  = 0;
+      // trapezoidal rule over the displacement increment, its part m a du
+      // replaced by the exact change of the dof's kinetic energy (the same
+      // while the acceleration is constant; where the ramp ends within the
+      // step, the trapezoid of m a is off by m dt^2 a^2 / 8).
+      const double a_top     = loading.acceleration(t_new);
+      const double v_top     = loading.velocity(t_new);
+      const double a_top_old = loading.acceleration(current_time);
+      const double v_top_old = loading.velocity(current_time);
+      double       work      = 0;
       for (unsigned int k = 0; k < mesh.top_dofs.size(); ++k)
         {
           const unsigned int i = mesh.top_dofs[k];
+          const double       m = mesh.mass.local_element(i);
           // m a = f + r
-          const double reaction = mesh.mass.local_element(i) * a_top - f[i];
-          work += 0.5 * du_top[k] * (top_reaction[k] + reaction);
+          const double reaction = m * a_top - f[i];
+          work += 0.5 * du_top[k] * (top_reaction[k] + reaction) +
+                  m * (0.5 * (v_top - v_top_old) * (v_top + v_top_old) -
+                       0.5 * du_top[k] * (a_top_old + a_top));
           top_reaction[k] = reaction;
           v[i]            = v_top;
         }
@@ -407,6 +461,7 @@ namespace pbx
       if (model.heat && model.heat->advance(dt))
         model.heat->cell_temperatures(model.bulk_forces->temperatures());
       current_time = t_new;
+      last_step    = dt;
       ++n_steps;
       adapt_time_step();
       stats.step_seconds += std::chrono::duration<double>(
@@ -569,6 +624,8 @@ namespace pbx
       writer.put(bulk_omega2);
       writer.put(worst_cell);
       writer.put(dt);
+      writer.put(last_step);
+      writer.put(step_change_energy);
       writer.put(current_time);
       writer.put(n_steps);
       writer.put(stats);
@@ -590,6 +647,8 @@ namespace pbx
       reader.get(bulk_omega2);
       reader.get(worst_cell);
       reader.get(dt);
+      reader.get(last_step);
+      reader.get(step_change_energy);
       reader.get(current_time);
       reader.get(n_steps);
       reader.get(stats);

@@ -49,8 +49,9 @@ namespace pbx
      * rows keep the cells' area change; 7: the cohesive faces keep which
      * failed pairs contact released, contact the face of each pair; 8: the
      * faces watched for the holds across vertices before failure and the
-     * damaged faces pending. */
-    constexpr unsigned int format_version = 8;
+     * damaged faces pending; 9: the time stepping keeps the length of its
+     * last step (the kinetic energy of the scheme). */
+    constexpr unsigned int format_version = 9;
 
     /** One process's state, in named parts, as bytes. */
     class Writer

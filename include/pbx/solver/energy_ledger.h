@@ -36,7 +36,8 @@ namespace pbx
     /** The energy ledger (J/m), named as the columns of energy.csv. */
     struct Energies
     {
-      double                external_work        = 0;
+      double external_work = 0;
+      /** The kinetic energy of the scheme (TimeStepping::kinetic_energy()). */
       double                kinetic              = 0;
       double                strain_energy        = 0;
       double                cohesive_recoverable = 0;

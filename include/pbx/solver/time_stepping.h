@@ -296,6 +296,15 @@ namespace pbx
         return current_v;
       }
 
+      /**
+       * This process's share of the kinetic energy of the scheme (J/m):
+       * m |v_n|^2 / 2 - dt^2 |f_n|^2 / (8 m) on the free components, with dt
+       * the last step, and m |v_n|^2 / 2 on the prescribed ones, less what
+       * the changes of the step length moved (theory.md, "Energy ledger").
+       */
+      double
+      kinetic_energy() const;
+
       double
       time() const
       {
@@ -365,6 +374,10 @@ namespace pbx
       [[noreturn]] void
       report_inverted_cell(const unsigned int cell) const;
 
+      /** sum |f_i|^2 / m_i over the owned free components (N^2/(kg m)). */
+      double
+      free_force_norm() const;
+
       /** Apply the contact corrections of the predicted motion of a step of
        * length @p dt in which the top moves from @p u_top_old to
        * @p u_top_new; adds the impulses they cause of the impactor to
@@ -394,16 +407,25 @@ namespace pbx
       std::unordered_map<unsigned int, unsigned int> top_slot, bottom_slot;
       std::vector<double> top_reaction;  // per top dof, at the last step
       std::vector<double> top_increment; // per top dof, scratch
+      /** 1 for the owned components whose motion is prescribed (fixed and
+       * top dofs), 0 for the free ones. */
+      std::vector<unsigned char> prescribed;
       /** Whether any process has contact to correct (set each step). */
       bool contact_active = false;
       /** Largest bulk eigenvalue of the deformed cells at the last force
        * evaluation (1/s^2), over all processes. */
       double bulk_omega2 = 0;
       /** Flat index of the cell that has it, if this process's. */
-      unsigned int worst_cell   = ~0u;
-      double       dt           = 0;
-      double       current_time = 0;
-      unsigned int n_steps      = 0;
+      unsigned int worst_cell = ~0u;
+      double       dt         = 0;
+      /** The length of the last step taken (s; 0 before the first). */
+      double last_step = 0;
+      /** What the changes of the step length moved in the kinetic energy of
+       * the scheme, (dt_old^2 - dt_new^2) |f|^2 / (8 m) on the free
+       * components at each change, this process's share (J/m). */
+      double       step_change_energy = 0;
+      double       current_time       = 0;
+      unsigned int n_steps            = 0;
       Statistics   stats;
     };
   } // namespace Solver
