@@ -73,11 +73,12 @@ namespace pbx
     }
 
     void
-    BulkForces::add_internal_forces(const Mesh::FlatMesh &mesh, double *f) const
+    BulkForces::set_internal_forces(const Mesh::FlatMesh &mesh, double *f) const
     {
       // Whole blocks of cells in SIMD lanes, each lane by the operations of
-      // one cell, then added to the cells' rows (x of the three nodes, then
-      // y) one cell after the other; the last cells one by one.
+      // one cell, then written to the cells' rows (x of the three nodes, then
+      // y) one cell after the other; the last cells one by one. (Written,
+      // not added: 0 - x is -x, and the owned entries need no zeroing.)
       const unsigned int n_whole = mesh.n_cells / n_lanes * n_lanes;
       for (unsigned int c0 = 0; c0 < n_whole; c0 += n_lanes)
         {
@@ -97,7 +98,7 @@ namespace pbx
             {
               double *row = f + mesh.cell_row[c0 + l];
               for (unsigned int k = 0; k < 6; ++k)
-                row[k] -= forces[k][l];
+                row[k] = -forces[k][l];
             }
         }
       for (unsigned int c = n_whole; c < mesh.n_cells; ++c)
@@ -108,8 +109,8 @@ namespace pbx
           double       *row = f + mesh.cell_row[c];
           for (unsigned int a = 0; a < 3; ++a)
             {
-              row[a] -= A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]);
-              row[3 + a] -= A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]);
+              row[a]     = -(A * (Pc[0] * g[2 * a] + Pc[1] * g[2 * a + 1]));
+              row[3 + a] = -(A * (Pc[2] * g[2 * a] + Pc[3] * g[2 * a + 1]));
             }
         }
     }

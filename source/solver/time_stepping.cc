@@ -231,7 +231,12 @@ namespace pbx
       const Mesh::FlatMesh &mesh  = *model.mesh;
       const double         *u     = current_u.begin();
       double               *f     = current_f.begin();
-      current_f                   = 0;
+      // The cells write the owned entries (each dof is one cell's), the
+      // faces add to them and to the ghost entries, zero here.
+      std::fill(f + current_f.locally_owned_size(),
+                f + current_f.locally_owned_size() +
+                  current_f.get_partitioner()->n_ghost_indices(),
+                0.);
 
       // Deformation gradient F = I + sum_a u_a (x) grad_X N_a per triangle,
       // and with it the largest bulk eigenvalue of the deformed cells, for
@@ -277,14 +282,20 @@ namespace pbx
       if (omega2 < bulk_omega2)
         worst_cell = numbers_invalid; // another process has it
       if (flags & 1)
-        report_inverted_cell(inverted_cell);
+        {
+          // The run stops at the predicted state, whose forces are not
+          // computed: its energies are reported with f = 0 (the kinetic
+          // energy of the scheme reads f), not with the last step's.
+          current_f = 0;
+          report_inverted_cell(inverted_cell);
+        }
 
       // Stress by each phase's law, on its contiguous batch of cells; then
-      // f_a -= A P grad N_a.
+      // f_a = -A P grad N_a.
       EnergyLedger &ledger = *model.ledger;
       ledger.viscous +=
         model.bulk_forces->update_stresses(mesh, step, model.heat);
-      model.bulk_forces->add_internal_forces(mesh, f);
+      model.bulk_forces->set_internal_forces(mesh, f);
 
       const auto cells_done = std::chrono::steady_clock::now();
       stats.cell_seconds +=

@@ -147,9 +147,11 @@ namespace pbx
                       const double            step,
                       Heat::TemperatureField *heat);
 
-      /** f_a -= A P grad_X N_a for every cell. */
+      /** f_a = -A P grad_X N_a for every cell: written, not added, into the
+       * cells' rows of @p f, which hold every owned dof once (the faces add
+       * theirs after). */
       void
-      add_internal_forces(const Mesh::FlatMesh &mesh, double *f) const;
+      set_internal_forces(const Mesh::FlatMesh &mesh, double *f) const;
 
       /** The integrals of the nominal stress components P_xx and P_yy over
        * this process's cells, sum_c A_c P (N): divided by the area, the
