@@ -60,6 +60,13 @@ add_test(NAME contrib/stability_ci
           --check --no-doc --jobs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_ci
           --only base_confined,v1000_unconfined,eta0_1e-05_confined,T450K_confined,h15um_grain_neo_hookean_unconfined)
 
+# contrib/random-scenes on eight scenes of seed 3 (about 25 s): each must
+# reach its end with |residual|/W <= 0.5 % at every history row or stop
+# with the program's own message; a crash or a non-finite energy fails.
+add_test(NAME contrib/random_scenes_quick
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/contrib/random-scenes --build ${CMAKE_BINARY_DIR}
+          --seed 3 --count 8 --jobs 1 --out ${CMAKE_CURRENT_BINARY_DIR}/random_scenes_quick)
+
 # contrib/study on its reduced set-up: the grain-fraction runs behind the
 # temperature histograms (Fig. 16) and the four morphologies (Figs. 19-21)
 # must each reach their end with finite results and |residual|/W <= 0.5 %
