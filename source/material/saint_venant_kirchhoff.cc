@@ -73,6 +73,15 @@ namespace pbx
       return mu;
     }
 
+    std::string
+    SaintVenantKirchhoff::compression_note() const
+    {
+      return "The Saint Venant-Kirchhoff law of that phase softens under "
+             "large compression (under uniaxial strain its nominal stress "
+             "peaks at a stretch of 1/sqrt(3) and falls to zero beyond it), "
+             "so it cannot hold such a cell: the neo-hookean law can.";
+    }
+
     namespace
     {
       /** P = F S(E) and W of one cell, for stress() and the lanes of

@@ -581,10 +581,18 @@ namespace pbx
                            "fallen below "
                         << minimum_step_fraction
                         << " of the initial one: the mesh cannot follow the "
-                           "deformation there. A finer mesh may help.";
+                           "deformation there. A finer mesh may help."
+                        << compression_note(row[1] > 0);
                 throw StepFailure(message.str());
               }
         }
+    }
+
+    std::string
+    TimeStepping::compression_note(const unsigned int phase) const
+    {
+      const std::string note = model.bulk_forces->law(phase).compression_note();
+      return note.empty() ? note : " " + note;
     }
 
     void
@@ -615,7 +623,8 @@ namespace pbx
                     << ") mm is inverted (det F = " << row[4]
                     << "): the mesh cannot follow the deformation there. A "
                        "longer Loading/Ramp time, a lower Impact velocity or "
-                       "a finer mesh may help.";
+                       "a finer mesh may help."
+                    << compression_note(row[1] > 0);
             throw StepFailure(message.str());
           }
       throw StepFailure("A cell is inverted (det F is not finite).");

@@ -206,6 +206,14 @@ namespace pbx
         return dissipated;
       }
 
+      /** The law of @p phase (0 binder, 1 grains). */
+      const BulkLaw &
+      law(const unsigned int phase) const
+      {
+        AssertIndexRange(phase, 2);
+        return *laws[phase];
+      }
+
       /** Cell temperatures (K): read by the laws, written by the heat
        * module. */
       std::vector<double> &

@@ -81,6 +81,17 @@ namespace pbx
       virtual double
       shear_modulus() const;
 
+      /**
+       * What the law cannot follow under large compression, in a sentence
+       * for the message of a run that stops on a squeezed or inverted cell
+       * of its phase; empty where there is nothing to say.
+       */
+      virtual std::string
+      compression_note() const
+      {
+        return "";
+      }
+
       /** Number of history values stored per cell (0: none allocated). */
       virtual unsigned int
       n_history_values() const

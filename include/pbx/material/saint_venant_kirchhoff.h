@@ -42,6 +42,12 @@ namespace pbx
       double
       shear_modulus() const override;
 
+      /** The law softens under large compression: under uniaxial strain its
+       * nominal stress peaks at a stretch of 1/sqrt(3) and falls to zero
+       * beyond it. */
+      std::string
+      compression_note() const override;
+
       void
       stress(const double *F, double *P, double &energy) const override;
 

@@ -370,6 +370,11 @@ namespace pbx
       void
       adapt_time_step();
 
+      /** The law's compression_note() of @p phase, with a space before it,
+       * for the messages of a squeezed or inverted cell. */
+      std::string
+      compression_note(const unsigned int phase) const;
+
       /** Throw StepFailure naming the first inverted cell (collective). */
       [[noreturn]] void
       report_inverted_cell(const unsigned int cell) const;
