@@ -6,8 +6,10 @@
 
 #include <pbx/solver/simulation.h>
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <cctype>
 #include <memory>
 #include <string>
 
@@ -33,6 +35,32 @@ namespace pbx_tests
       return simulation.get();
     }
   };
+
+  /**
+   * Run @p s to its end time; the message of the error it stops with ("" if
+   * it reaches its end), with deal.II's line breaks and indents folded: one
+   * space for each run of white space.
+   */
+  inline std::string
+  run_to_stop(SimulationFromText &s)
+  {
+    std::string message;
+    try
+      {
+        s->run();
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        message = e.what();
+      }
+    std::string flat;
+    for (const char c : message)
+      if (!std::isspace(static_cast<unsigned char>(c)))
+        flat += c;
+      else if (!flat.empty() && flat.back() != ' ')
+        flat += ' ';
+    return flat;
+  }
 
   /**
    * Parameter text of the small two-phase specimen the solver tests share:

@@ -10,8 +10,6 @@
 // and 2 processes: at 3000 m/s the faces fail chaotically, one face more on 2
 // processes.)
 
-#include <deal.II/base/exceptions.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -41,20 +39,7 @@ main(int argc, char **argv)
     "subsection Contact\n set Enabled = false\nend\n"
     "subsection Output\n set Directory = " +
     directory + "\n set Test mode = true\nend\n");
-  std::string message;
-  try
-    {
-      s->run();
-    }
-  catch (const dealii::ExceptionBase &e)
-    {
-      message = e.what();
-    }
-  // deal.II's what() may break long lines: compare without line breaks
-  std::string flat;
-  for (const char c : message)
-    if (c != '\n')
-      flat += c;
+  const std::string flat = pbx_tests::run_to_stop(s);
   // "At t = <time> s the binder cell centred at (<x>, <y>) mm is inverted"
   const std::size_t at   = flat.find("At t = "),
                     cell = flat.find(" s the binder cell centred at (");

@@ -7,10 +7,6 @@
 // uniaxial strain); with the neo-Hookean binder the same scene reaches its
 // end (0.7 us).
 
-#include <deal.II/base/exceptions.h>
-
-#include <cctype>
-
 #include "../simulation_helper.h"
 #include "../tests.h"
 
@@ -41,24 +37,7 @@ namespace
       "subsection Time\n set End time = 7e-7\nend\n"
       "subsection Output\n set Directory = results_squeezed_law_note\n"
       " set Test mode = true\nend\n");
-    std::string message;
-    try
-      {
-        s->run();
-      }
-    catch (const dealii::ExceptionBase &e)
-      {
-        message = e.what();
-      }
-    // deal.II's what() breaks and indents long lines: one space for each
-    // run of white space
-    std::string flat;
-    for (const char c : message)
-      if (!std::isspace(static_cast<unsigned char>(c)))
-        flat += c;
-      else if (!flat.empty() && flat.back() != ' ')
-        flat += ' ';
-    return flat;
+    return pbx_tests::run_to_stop(s);
   }
 } // namespace
 
