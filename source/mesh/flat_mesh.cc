@@ -330,8 +330,7 @@ namespace pbx
         {
           const std::size_t from = std::min<std::size_t>(c, n_cells - 1);
           for (unsigned int k = 0; k < 6; ++k)
-            cell_gradient_lanes[6 * (c / n_lanes * n_lanes) + n_lanes * k +
-                                c % n_lanes] = gradients[6 * from + k];
+            cell_gradient_lanes[gradient_index(c, k)] = gradients[6 * from + k];
         }
     }
 

@@ -173,18 +173,13 @@ namespace pbx
       // dt^2 |f|^2 / (8 m) more wherever an impulse, not the forces, keeps
       // a node from accelerating: at every node a closed crack or a support
       // holds.
-      const double     *v       = current_v.begin();
-      const double     *f       = current_f.begin();
-      const double     *inverse = model.mesh->inverse_mass.data();
-      const std::size_t n_owned = prescribed.size();
-      const double      half_dt = 0.5 * last_step;
-      double            kinetic = 0;
-      for (std::size_t i = 0; i < n_owned; ++i)
-        {
-          const double dv = prescribed[i] ? 0. : half_dt * f[i] * inverse[i];
-          kinetic += 0.5 * (v[i] - dv) * (v[i] + dv) / inverse[i];
-        }
-      return kinetic - step_change_energy;
+      const double *v       = current_v.begin();
+      const double *inverse = model.mesh->inverse_mass.data();
+      double        kinetic = 0;
+      for (std::size_t i = 0; i < prescribed.size(); ++i)
+        kinetic += 0.5 * v[i] * v[i] / inverse[i];
+      return kinetic - last_step * last_step / 8 * free_force_norm() -
+             step_change_energy;
     }
 
     double

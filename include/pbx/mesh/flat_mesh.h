@@ -83,11 +83,17 @@ namespace pbx
       std::array<double, 6>
       cell_gradients(const unsigned int c) const
       {
-        const double *block = &cell_gradient_lanes[6 * (c / n_lanes * n_lanes)];
         std::array<double, 6> g;
         for (unsigned int k = 0; k < 6; ++k)
-          g[k] = block[n_lanes * k + c % n_lanes];
+          g[k] = cell_gradient_lanes[gradient_index(c, k)];
         return g;
+      }
+
+      /** Where value @p k of cell @p c lies in cell_gradient_lanes. */
+      static std::size_t
+      gradient_index(const std::size_t c, const unsigned int k)
+      {
+        return 6 * (c / n_lanes * n_lanes) + n_lanes * k + c % n_lanes;
       }
 
       /** cell_gradient_lanes from @p gradients, six per cell (n_cells
