@@ -565,7 +565,7 @@ namespace pbx
       const double *v     = slot_velocity.data();
       const double *v_old = slot_old_velocity.data();
       const double  tx = c.tx(), ty = c.ty();
-      double        wn_before = 0, wn_old = 0, wt_old = 0;
+      double        wn_before = 0, wt_before = 0, wn_old = 0, wt_old = 0;
       for (unsigned int i = 0; i < N; ++i)
         {
           const unsigned int kx = c.node[i][0], ky = c.node[i][1];
@@ -573,6 +573,7 @@ namespace pbx
           const double       ox = v_old[kx], oy = v_old[ky];
           const double       w = c.weight(i);
           wn_before += w * (c.nx * vx + c.ny * vy);
+          wt_before += w * (tx * vx + ty * vy);
           wn_old += w * (c.nx * ox + c.ny * oy);
           wt_old += w * (tx * ox + ty * oy);
           // k of the diagonals: the constraints at the node
@@ -581,6 +582,7 @@ namespace pbx
           slot_count[ky] += one;
         }
       record.wn_before = wn_before;
+      record.wt_before = wt_before;
       record.wn_old    = wn_old;
       record.wt_old    = wt_old;
       c.jn = c.jt      = 0;
@@ -589,10 +591,6 @@ namespace pbx
         {
           // the tangential velocity this row can stop: the sweeps' scale
           // when no constraint approaches
-          double wt_before = 0;
-          for (unsigned int i = 0; i < N; ++i)
-            wt_before +=
-              c.weight(i) * (tx * v[c.node[i][0]] + ty * v[c.node[i][1]]);
           sliding = std::max(sliding, std::abs(wt_before));
         }
       // g(u* + dt dv) = g* + dt B.dv >= held
@@ -1611,6 +1609,12 @@ namespace pbx
                 wt += c.weight(i) * (tx * vx + ty * vy);
               }
             ledger.normal_loss -= 0.5 * c.jn * (wn + r.wn_old);
+            const double change =
+              0.5 * c.jn * (wn + r.wn_before) + 0.5 * c.jt * (wt + r.wt_before);
+            ledger.kinetic_change += change;
+            ledger.kinetic_change_scale +=
+              0.5 * (std::abs(c.jn * (wn + r.wn_before)) +
+                     std::abs(c.jt * (wt + r.wt_before)));
             const double heat      = -0.5 * c.jt * (wt + r.wt_old);
             const double gap_after = r.gap + dt * (wn - r.wn_before);
             max_penetration        = std::max(max_penetration, -gap_after);

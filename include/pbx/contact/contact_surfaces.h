@@ -106,6 +106,21 @@ namespace pbx
       /** Loss of the normal (inelastic) corrections (J/m). */
       double normal_loss = 0;
       /**
+       * What the impulses did to the kinetic energy of the velocities they
+       * corrected, |v^{n+1/2,+}|^2_M / 2 - |v^{n+1/2,-}|^2_M / 2 = sum_c
+       * J_c.B_c (v^{n+1/2,+} + v^{n+1/2,-}) / 2 over this process's
+       * constraints (J/m). On one process never above its round-off: the
+       * sweeps start from zero and do not overshoot, and no constraint asks
+       * for more than to stop the approach (doc/contact.md, Energy). Not a
+       * column of the ledger: normal_loss and the friction book the
+       * impulses' work on the velocities of the scheme, which differ by the
+       * half kick of the forces.
+       */
+      double kinetic_change = 0;
+      /** The sum of the magnitudes of the terms of kinetic_change (J/m), the
+       * scale of its round-off. */
+      double kinetic_change_scale = 0;
+      /**
        * Impulses on prescribed components (owned local index, N s/m), as
        * many entries per index as sweeps reached it: the support (the
        * impactor or the fixed bottom) takes them, so they belong to its
@@ -526,6 +541,7 @@ namespace pbx
 
         double gap;       //!< g* (m)
         double wn_before; //!< B.v^{n+1/2,-}
+        double wt_before; //!< the same along t
         double wn_old;    //!< B.v^{n-1/2,+}
         double wt_old;    //!< the same along t: sum_i w_i t.v_i^{n-1/2,+}
 
