@@ -74,17 +74,9 @@ namespace pbx
 
     namespace
     {
-      /** Faces ahead whose nodes the face loop asks the cache for: the
-       * nodes of a face's plus side lie far from those of its minus side
-       * in the vectors, and their loads stalled the loop. */
-      constexpr unsigned int prefetch_distance = 8;
-
-      /** Local dofs (each in one cell) from which the face loop prefetches:
-       * below, with f of up to about 4 MB, the prefetches cost more than
-       * they save (measured on 1 and 2 processes, doc/benchmark.md). */
-      constexpr std::size_t prefetch_from_dofs = std::size_t(1) << 19;
-
-      /** Faces evaluated side by side before their forces are added. */
+      /** Faces evaluated side by side before their forces are added. While
+       * a block's displacements are copied, the entries of u and f of the
+       * next block's nodes are asked of the cache (doc/benchmark.md). */
       constexpr unsigned int block_size = 64;
 
       /**
@@ -135,7 +127,7 @@ namespace pbx
         /**
          * @p hold: whether failed pairs are held in compression; then a
          * failed pair whose entry of @p released is 0 (CohesiveForces::held)
-         * is held still.
+         * is held still. @p f is only prefetched.
          */
         void
         evaluate(const Mesh::FlatMesh            &mesh,
@@ -147,6 +139,7 @@ namespace pbx
                  const double                    *previous_dn,
                  const double                    *excess_traction,
                  const double                    *u,
+                 const double                    *f,
                  const unsigned int               first,
                  const unsigned int               n)
         {
@@ -156,9 +149,20 @@ namespace pbx
             std::min({ranges[0].eta0, ranges[1].eta0, ranges[2].eta0});
           any_damaged     = false;
           bool any_failed = false;
+          // the next block's faces (their nodes' x entries; y lies three
+          // entries on, mostly in the same cache line)
+          const unsigned int n_next =
+            first + n < mesh.n_faces ? std::min(n, mesh.n_faces - (first + n)) :
+                                       0;
           for (unsigned int i = 0; i < n; ++i)
             {
               const unsigned int *d = dofs + 8 * i;
+              if (i < n_next)
+                for (unsigned int j = 0; j < 8; j += 2)
+                  {
+                    __builtin_prefetch(u + d[8 * n + j], 0);
+                    __builtin_prefetch(f + d[8 * n + j], 1);
+                  }
               for (unsigned int j = 0; j < 8; ++j)
                 ud[j][i] = u[d[j]];
               const std::size_t k = 2 * std::size_t(first + i);
@@ -329,9 +333,6 @@ namespace pbx
       for (unsigned int t = 0; t < n_interface_types; ++t)
         ranges[t] = laws.law(t).elastic_range();
       static_assert(held == 0, "FaceBlock::evaluate() reads held as 0");
-      const bool prefetch =
-        mesh.cell_dofs.size() + mesh.ghost_cell_dofs.size() >=
-        prefetch_from_dofs;
       FaceBlock block;
       for (unsigned int first = 0; first < n_faces; first += block_size)
         {
@@ -348,17 +349,11 @@ namespace pbx
                            previous_dn.data(),
                            excess_traction.data(),
                            u,
+                           f,
                            first,
                            n_block);
           for (unsigned int k = first; k < first + n_block; ++k)
             {
-              if (prefetch && k + prefetch_distance < n_faces)
-                {
-                  const unsigned int *ahead =
-                    &mesh.face_dofs[8 * (k + prefetch_distance)];
-                  for (unsigned int i = 0; i < 8; i += 2)
-                    __builtin_prefetch(f + ahead[i], 1);
-                }
               const unsigned int i = k - first;
               // (A damaged or held failed pair with an excess traction left
               // to work off, or that crosses Delta_n = 0, is the general
