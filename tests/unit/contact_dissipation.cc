@@ -8,9 +8,11 @@
 // B^T, so that none overshoots, and no constraint asks for more than to stop
 // an approach: that change is never positive beyond its round-off. The
 // ledger books the impulses' work on the velocities of the scheme,
-// contact_loss (normal) and friction; each of those may take either sign by
-// a term of order dt (contact.md), their sum is checked not to fall below
-// zero at any step. Holding node pairs at a gap of 0 instead of at the
+// contact_loss (normal) and friction. That work differs from the kinetic
+// change by the forces' half kick, so the scheme does not bound its sign;
+// each part may take either sign by a term of order dt (contact.md), and
+// their sum, measured never to fall below zero, is checked not to at any
+// step. Holding node pairs at a gap of 0 instead of at the
 // penetration they start the step with (pushing it out) fails the first
 // check; diagonals 0.7 times their value, with which the sweeps overshoot,
 // fail the second. (Where a correction holds a node, its impulse
