@@ -56,6 +56,29 @@ def worst_residual(folder):
     return worst, at
 
 
+def lowest_contact_work(folder):
+    """The lowest (contact_loss + frictional work) / external work over the
+    rows of a run's energy.csv (rows below 1 % of the final work left out):
+    what contact took out of the mechanics, which no scene measured has
+    seen below zero (doc/contact.md, Energy); nan without rows."""
+    try:
+        rows = list(csv.DictReader(open(os.path.join(folder, "energy.csv"))))
+    except OSError:
+        return float("nan")
+    if not rows:
+        return float("nan")
+    final = float(rows[-1]["external_work"])
+    lowest = 0.0
+    for row in rows:
+        work = float(row["external_work"])
+        if not math.isfinite(work) or work <= 0 or work < 0.01 * final:
+            continue
+        taken = float(row["contact_loss"]) + sum(
+            float(row[k]) for k in row if k.startswith("friction_"))
+        lowest = min(lowest, taken / work)
+    return lowest
+
+
 def run_environment(build):
     """The environment for running build/pbx-cfem: the build folder first on
     LD_LIBRARY_PATH, so that a binary copied with its libpbx-core.so next to
