@@ -33,23 +33,37 @@ def summary(folder):
     return values
 
 
+def energy_rows(folder):
+    """The rows of a run's energy.csv and its final external work, or
+    (None, nan) without a readable row."""
+    try:
+        rows = list(csv.DictReader(open(os.path.join(folder, "energy.csv"))))
+    except OSError:
+        return None, float("nan")
+    if not rows:
+        return None, float("nan")
+    return rows, float(rows[-1]["external_work"])
+
+
+def counted(work, final):
+    """Whether a row with external work WORK counts against targets relative
+    to W: rows below 1 % of the final work FINAL are left out."""
+    return work > 0 and work >= 0.01 * final
+
+
 def worst_residual(folder):
     """Worst |residual| / external work over the rows of a run's energy.csv
     (rows below 1 % of the final work left out) and the time of it; inf if
     a row is not finite, nan without rows."""
-    try:
-        rows = list(csv.DictReader(open(os.path.join(folder, "energy.csv"))))
-    except OSError:
+    rows, final = energy_rows(folder)
+    if rows is None:
         return float("nan"), 0.0
-    if not rows:
-        return float("nan"), 0.0
-    final = float(rows[-1]["external_work"])
     worst, at = 0.0, 0.0
     for row in rows:
         work, residual = float(row["external_work"]), float(row["residual"])
         if not (math.isfinite(work) and math.isfinite(residual)):
             return float("inf"), float(row["time"])
-        if work <= 0 or work < 0.01 * final:
+        if not counted(work, final):
             continue
         if abs(residual) / work > worst:
             worst, at = abs(residual) / work, float(row["time"])
@@ -61,17 +75,13 @@ def lowest_contact_work(folder):
     rows of a run's energy.csv (rows below 1 % of the final work left out):
     what contact took out of the mechanics, which no scene measured has
     seen below zero (doc/contact.md, Energy); nan without rows."""
-    try:
-        rows = list(csv.DictReader(open(os.path.join(folder, "energy.csv"))))
-    except OSError:
+    rows, final = energy_rows(folder)
+    if rows is None:
         return float("nan")
-    if not rows:
-        return float("nan")
-    final = float(rows[-1]["external_work"])
     lowest = 0.0
     for row in rows:
         work = float(row["external_work"])
-        if not math.isfinite(work) or work <= 0 or work < 0.01 * final:
+        if not (math.isfinite(work) and counted(work, final)):
             continue
         taken = float(row["contact_loss"]) + sum(
             float(row[k]) for k in row if k.startswith("friction_"))

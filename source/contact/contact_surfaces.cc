@@ -1609,12 +1609,11 @@ namespace pbx
                 wt += c.weight(i) * (tx * vx + ty * vy);
               }
             ledger.normal_loss -= 0.5 * c.jn * (wn + r.wn_old);
-            const double change =
-              0.5 * c.jn * (wn + r.wn_before) + 0.5 * c.jt * (wt + r.wt_before);
-            ledger.kinetic_change += change;
+            const double normal_change = 0.5 * c.jn * (wn + r.wn_before);
+            const double tangential_change = 0.5 * c.jt * (wt + r.wt_before);
+            ledger.kinetic_change += normal_change + tangential_change;
             ledger.kinetic_change_scale +=
-              0.5 * (std::abs(c.jn * (wn + r.wn_before)) +
-                     std::abs(c.jt * (wt + r.wt_before)));
+              std::abs(normal_change) + std::abs(tangential_change);
             const double heat      = -0.5 * c.jt * (wt + r.wt_old);
             const double gap_after = r.gap + dt * (wn - r.wn_before);
             max_penetration        = std::max(max_penetration, -gap_after);
