@@ -156,6 +156,9 @@ target_link_libraries(pbx-core PNG::PNG)
 add_executable(pbx-cfem source/main.cc)
 deal_ii_setup_target(pbx-cfem)
 target_link_libraries(pbx-cfem pbx-core)
+# Relinked when the library changes: the test harness reruns the app tests
+# only when the program is newer than their output (tests/unit likewise).
+set_property(TARGET pbx-cfem APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:pbx-core>)
 
 add_executable(benchmark_microstructure contrib/benchmark_microstructure.cc)
 deal_ii_setup_target(benchmark_microstructure)

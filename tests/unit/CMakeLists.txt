@@ -18,6 +18,10 @@ get_property(_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
 foreach(_target ${_targets})
   if(_target MATCHES "\\.(release|debug)$")
     add_dependencies(test-programs ${_target})
+    # Relinked when the library changes, so that the harness, which reruns a
+    # test when its program is newer than its output, does not keep the
+    # output of the library before.
+    set_property(TARGET ${_target} APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:pbx-core>)
     if(COMMAND target_precompile_headers)
       target_precompile_headers(${_target} REUSE_FROM pch-host)
       # The harness's empty interrupt_guard.cc would load the 560 MB header
