@@ -1609,7 +1609,7 @@ namespace pbx
                 wt += c.weight(i) * (tx * vx + ty * vy);
               }
             ledger.normal_loss -= 0.5 * c.jn * (wn + r.wn_old);
-            const double normal_change = 0.5 * c.jn * (wn + r.wn_before);
+            const double normal_change     = 0.5 * c.jn * (wn + r.wn_before);
             const double tangential_change = 0.5 * c.jt * (wt + r.wt_before);
             ledger.kinetic_change += normal_change + tangential_change;
             ledger.kinetic_change_scale +=
