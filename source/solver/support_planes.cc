@@ -41,14 +41,18 @@ namespace pbx
                         const double  dt,
                         const double  u_top_old,
                         const double  u_top_new,
+                        const double  v_top_before,
+                        double       &work,
                         double       &loss,
                         double       &anvil_impulse,
                         const double  reach)
     {
       const double top_old = L + u_top_old, top_new = L + u_top_new;
-      const double v_plane     = (u_top_new - u_top_old) / dt;
-      double       impulse_top = 0, lost = 0;
-      const auto   hold_one = [&](const unsigned int i, const double Y) {
+      // the plane's velocity over the two steps the booked work spans
+      const double v_plane =
+        0.5 * ((u_top_new - u_top_old) / dt + v_top_before);
+      double     impulse_top = 0, lost = 0, done = 0;
+      const auto hold_one = [&](const unsigned int i, const double Y) {
         const double y = Y + u[i], y_old = y - dt * v[i];
         double       du = 0, plane_velocity = 0;
         bool         at_top = false;
@@ -69,7 +73,10 @@ namespace pbx
         // work of J on the node, J (v^{n+1/2,+} + v^{n-1/2,+})/2
         lost += J * plane_velocity - 0.5 * J * (v[i] + v_old);
         if (at_top)
-          impulse_top += J;
+          {
+            impulse_top += J;
+            done += J * plane_velocity;
+          }
         else
           anvil_impulse += J;
       };
@@ -99,6 +106,7 @@ namespace pbx
           ++n_full_checks;
         }
       loss += lost;
+      work += done;
       return impulse_top;
     }
 

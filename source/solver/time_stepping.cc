@@ -385,6 +385,16 @@ namespace pbx
           u[i]                 = u_top;
           v[i]                 = du_top[k] / dt; // the motion of this step
         }
+      // The top's velocity over the last step (its rest velocity before
+      // the first), for the work of the impactor's impulses.
+      const double v_top_before =
+        last_step > 0 ?
+          (u_top_old - loading.displacement(current_time - last_step)) /
+            last_step :
+          loading.velocity(current_time);
+      // The work of the impactor's impulses (the holds at its face and the
+      // contact corrections at its nodes).
+      double     impactor_work   = 0;
       double     anvil_impulse   = 0;
       double     support_impulse = supports.hold(u,
                                              v,
@@ -392,6 +402,8 @@ namespace pbx
                                              dt,
                                              u_top_old,
                                              u_top,
+                                             v_top_before,
+                                             impactor_work,
                                              ledger.contact_loss,
                                              anvil_impulse,
                                              reach);
@@ -411,7 +423,9 @@ namespace pbx
             correct_contact(dt,
                             u_top_old,
                             u_top,
+                            v_top_before,
                             support_impulse,
+                            impactor_work,
                             anvil_impulse);
           stats.contact_seconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -454,11 +468,10 @@ namespace pbx
           v[i]            = v_top;
         }
       // The impulses of the impactor (at its nodes through contact, on
-      // other nodes at its face) do the work J v_top; for the top reaction
+      // other nodes at its face) do impactor_work; for the top reaction
       // they are averaged over the last steps, since a single step's
       // impulse over dt is not a force.
-      const double v_plane = (u_top - u_top_old) / dt;
-      ledger.external_work += work + support_impulse * v_plane;
+      ledger.external_work += work + impactor_work;
       supports.record(n_steps, support_impulse, anvil_impulse, dt);
 
       // Thermal step with the heat of the steps since the last one
@@ -479,7 +492,9 @@ namespace pbx
     TimeStepping::correct_contact(const double dt,
                                   const double u_top_old,
                                   const double u_top_new,
+                                  const double v_top_before,
                                   double      &impulse,
+                                  double      &impactor_work,
                                   double      &anvil_impulse)
     {
       Contact::ContactSurfaces &contact = *model.contact;
@@ -496,10 +511,16 @@ namespace pbx
       for (const auto &[k, pair] : contact.new_releases())
         model.cohesive_forces->release_pair(k, pair);
       const auto &step = contact.step_ledger();
-      // what the contact pushed on the top nodes the impactor pushes back
+      // What the contact pushed on the top nodes the impactor pushes back,
+      // with the work J v_top: the contact books the work of J on a top
+      // node with that node's velocity over this step (it has no other).
+      const double v_top = (u_top_new - u_top_old) / dt;
       for (const auto &[i, j] : step.boundary_impulses)
         if (top_slot.find(i) != top_slot.end())
-          impulse -= j;
+          {
+            impulse -= j;
+            impactor_work -= j * v_top;
+          }
         else if (bottom_slot.find(i) != bottom_slot.end())
           anvil_impulse -= j;
       for (unsigned int t = 0; t < 3; ++t)
@@ -516,6 +537,8 @@ namespace pbx
                                dt,
                                u_top_old,
                                u_top_new,
+                               v_top_before,
+                               impactor_work,
                                ledger.contact_loss,
                                anvil_impulse,
                                contact.largest_correction());

@@ -12,6 +12,14 @@
 //   down on them through the empty upper part: only the motion of the
 //   plane can tell that the nodes must be checked again.
 // Most checks must be skipped, and no node may end beyond a plane.
+//
+// Then nodes pressed up against the impactor while it accelerates upwards
+// (a pull's ramp), in central-difference steps: each step the plane holds
+// them back at its face, and they ride on it. The holds must book no loss
+// (below 1e-9 of the impactor's work): the node's velocities and the
+// plane's over the same two steps. With the plane's work booked at its
+// velocity over this step alone, each hold would book a gain of
+// J (V^{n+1/2} - V^{n-1/2}) / 2 (J < 0).
 
 #include <pbx/solver/support_planes.h>
 
@@ -76,6 +84,7 @@ namespace
 
     unsigned int mismatches = 0, held = 0, beyond = 0;
     double       loss = 0, loss_ref = 0, anvil = 0, anvil_ref = 0;
+    double       work = 0, work_ref = 0;
     // Both planes after a motion of the nodes by at most reach; returns
     // the impactor's impulse, counts the passes that differ.
     const auto hold =
@@ -87,6 +96,8 @@ namespace
                                            dt,
                                            u_top_old,
                                            u_top,
+                                           -scene.top_speed,
+                                           work,
                                            loss,
                                            anvil,
                                            reach);
@@ -96,11 +107,13 @@ namespace
                                                   dt,
                                                   u_top_old,
                                                   u_top,
+                                                  -scene.top_speed,
+                                                  work_ref,
                                                   loss_ref,
                                                   anvil_ref,
                                                   everything);
         if (u != u_ref || v != v_ref || impulse != impulse_ref ||
-            loss != loss_ref || anvil != anvil_ref)
+            loss != loss_ref || anvil != anvil_ref || work != work_ref)
           ++mismatches;
         return impulse;
       };
@@ -159,6 +172,65 @@ namespace
           "  the reference checks all");
     check(beyond == 0, "  no node beyond a plane");
   }
+
+  void
+  riding()
+  {
+    const double        L = 1e-3, band = 50e-6, dt = 1e-9, a = 2e7; // m/s^2
+    const unsigned int  n_cells = 20, n_dofs = 6 * n_cells, n_steps = 500;
+    std::mt19937        random(11);
+    pbx::Mesh::FlatMesh mesh;
+    mesh.n_cells = n_cells;
+    mesh.mass.reinit(n_dofs);
+    mesh.inverse_mass.resize(n_dofs);
+    for (unsigned int i = 0; i < n_dofs; ++i)
+      {
+        mesh.cell_dofs.push_back(i);
+        // y on the impactor's face, x anywhere
+        mesh.cell_vertices.push_back(i % 2 ? L : L * uniform(random));
+        mesh.mass.local_element(i) = 1e-6 * (1 + uniform(random));
+        mesh.inverse_mass[i]       = 1 / mesh.mass.local_element(i);
+      }
+    // upward forces above m a: the nodes press on the face
+    std::vector<double> u(n_dofs, 0.), v(n_dofs, 0.), f(n_dofs, 0.);
+    for (unsigned int i = 1; i < n_dofs; i += 2)
+      f[i] = 3 * a * mesh.mass.local_element(i) * (1 + uniform(random));
+    SupportPlanes planes;
+    planes.initialize(mesh, L, band);
+    const auto top  = [a](const double t) { return 0.5 * a * t * t; };
+    double     work = 0, loss = 0, anvil = 0, impulse = 0, v_top_before = 0;
+    for (unsigned int step = 0; step < n_steps; ++step)
+      {
+        // the scheme's predictor over a step (f constant), then the holds
+        double fastest = 0;
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          {
+            v[i] += dt * f[i] * mesh.inverse_mass[i];
+            u[i] += dt * v[i];
+            fastest = std::max(fastest, std::abs(v[i]));
+          }
+        const double u_top_old = top(dt * step), u_top = top(dt * (step + 1));
+        impulse += planes.hold(u.data(),
+                               v.data(),
+                               f.data(),
+                               dt,
+                               u_top_old,
+                               u_top,
+                               v_top_before,
+                               work,
+                               loss,
+                               anvil,
+                               dt * fastest);
+        v_top_before = (u_top - u_top_old) / dt;
+      }
+    std::cout << "nodes riding on the accelerating impactor, " << n_steps
+              << " steps:\n";
+    check(impulse < 0 && work < 0 && anvil == 0, "  the impactor held them");
+    check(std::abs(loss) <= 1e-9 * std::abs(work),
+          "  the holds book no loss",
+          "loss " + std::to_string(loss / std::abs(work)) +
+            " of the impactor's work");
+  }
 } // namespace
 
 int
@@ -167,5 +239,6 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   run({"random motion and corrections", 100., 1., true, 4000});
   run({"the impactor closing a gap", 100., 0.7, false, 4000});
+  riding();
   return pbx_tests::exit_code();
 }

@@ -43,8 +43,17 @@ namespace pbx
        * near one at the last check of all of them, until the reaches and
        * the motion of the top since add up to the width of that band.
        * Returns the impactor's impulse on the specimen (N s/m), adds the
-       * anvil's to @p anvil_impulse (N s/m, up positive) and to @p loss
-       * what the nodes lose beyond the work of the plane (J/m).
+       * anvil's to @p anvil_impulse (N s/m, up positive), the impactor's
+       * work on the nodes it holds to @p work and to @p loss what the nodes
+       * lose beyond it (J/m).
+       *
+       * The work of an impulse J is booked as J times the mean of the
+       * node's velocities after the corrections of this step and of the
+       * last, (v^{n+1/2,+} + v^{n-1/2,+})/2 (contact.md, "Energy"), and the
+       * plane's as J times the mean of its velocities over the two steps,
+       * of this step and @p v_top_before (m/s, over the last one): a node
+       * that rides on the plane loses nothing, also while the plane
+       * accelerates.
        */
       double
       hold(double       *u,
@@ -53,6 +62,8 @@ namespace pbx
            const double  dt,
            const double  u_top_old,
            const double  u_top_new,
+           const double  v_top_before,
+           double       &work,
            double       &loss,
            double       &anvil_impulse,
            const double  reach);

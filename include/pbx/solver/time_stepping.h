@@ -385,13 +385,17 @@ namespace pbx
 
       /** Apply the contact corrections of the predicted motion of a step of
        * length @p dt in which the top moves from @p u_top_old to
-       * @p u_top_new; adds the impulses they cause of the impactor to
-       * @p impulse and of the anvil to @p anvil_impulse (N s/m). */
+       * @p u_top_new (at @p v_top_before over the last step, m/s); adds the
+       * impulses they cause of the impactor to @p impulse and of the anvil
+       * to @p anvil_impulse (N s/m), and the impactor's work to
+       * @p impactor_work (J/m). */
       void
       correct_contact(const double dt,
                       const double u_top_old,
                       const double u_top_new,
+                      const double v_top_before,
                       double      &impulse,
+                      double      &impactor_work,
                       double      &anvil_impulse);
 
       MPI_Comm comm;
