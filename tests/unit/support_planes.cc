@@ -46,6 +46,29 @@ namespace
     return random() / 4294967296.;
   }
 
+  // n_cells cells of three nodes each, dof i at the reference coordinate
+  // coordinate(i), of random masses of 1-2 mg/m
+  template <typename Coordinate>
+  pbx::Mesh::FlatMesh
+  cells(const unsigned int n_cells,
+        std::mt19937      &random,
+        const Coordinate  &coordinate)
+  {
+    const unsigned int  n_dofs = 6 * n_cells;
+    pbx::Mesh::FlatMesh mesh;
+    mesh.n_cells = n_cells;
+    mesh.mass.reinit(n_dofs);
+    mesh.inverse_mass.resize(n_dofs);
+    for (unsigned int i = 0; i < n_dofs; ++i)
+      {
+        mesh.cell_dofs.push_back(i);
+        mesh.cell_vertices.push_back(coordinate(i));
+        mesh.mass.local_element(i) = 1e-6 * (1 + uniform(random));
+        mesh.inverse_mass[i]       = 1 / mesh.mass.local_element(i);
+      }
+    return mesh;
+  }
+
   struct Scene
   {
     std::string  name;
@@ -62,18 +85,10 @@ namespace
     const unsigned int n_cells = 400, n_dofs = 6 * n_cells;
     std::mt19937       random(7);
 
-    pbx::Mesh::FlatMesh mesh;
-    mesh.n_cells = n_cells;
-    mesh.mass.reinit(n_dofs);
-    mesh.inverse_mass.resize(n_dofs);
-    for (unsigned int i = 0; i < n_dofs; ++i)
-      {
-        mesh.cell_dofs.push_back(i);
-        mesh.cell_vertices.push_back(L * (i % 2 ? scene.height : 1.) *
-                                     uniform(random));
-        mesh.mass.local_element(i) = 1e-6 * (1 + uniform(random));
-        mesh.inverse_mass[i]       = 1 / mesh.mass.local_element(i);
-      }
+    const pbx::Mesh::FlatMesh mesh =
+      cells(n_cells, random, [&](const unsigned int i) {
+        return L * (i % 2 ? scene.height : 1.) * uniform(random);
+      });
     std::vector<double> u(n_dofs, 0.), v(n_dofs, 0.), f(n_dofs, 0.);
     std::vector<double> u_ref, v_ref;
     // every node checked every time: a reach with no room left
@@ -176,21 +191,14 @@ namespace
   void
   riding()
   {
-    const double        L = 1e-3, band = 50e-6, dt = 1e-9, a = 2e7; // m/s^2
-    const unsigned int  n_cells = 20, n_dofs = 6 * n_cells, n_steps = 500;
-    std::mt19937        random(11);
-    pbx::Mesh::FlatMesh mesh;
-    mesh.n_cells = n_cells;
-    mesh.mass.reinit(n_dofs);
-    mesh.inverse_mass.resize(n_dofs);
-    for (unsigned int i = 0; i < n_dofs; ++i)
-      {
-        mesh.cell_dofs.push_back(i);
-        // y on the impactor's face, x anywhere
-        mesh.cell_vertices.push_back(i % 2 ? L : L * uniform(random));
-        mesh.mass.local_element(i) = 1e-6 * (1 + uniform(random));
-        mesh.inverse_mass[i]       = 1 / mesh.mass.local_element(i);
-      }
+    const double       L = 1e-3, band = 50e-6, dt = 1e-9, a = 2e7; // m/s^2
+    const unsigned int n_cells = 20, n_dofs = 6 * n_cells, n_steps = 500;
+    std::mt19937       random(11);
+    // y on the impactor's face, x anywhere
+    const pbx::Mesh::FlatMesh mesh =
+      cells(n_cells, random, [&](const unsigned int i) {
+        return i % 2 ? L : L * uniform(random);
+      });
     // upward forces above m a: the nodes press on the face
     std::vector<double> u(n_dofs, 0.), v(n_dofs, 0.), f(n_dofs, 0.);
     for (unsigned int i = 1; i < n_dofs; i += 2)
