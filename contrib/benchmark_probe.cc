@@ -110,6 +110,8 @@ main()
             << bandwidth.first << " GB/s (" << bandwidth.second
             << "), memory latency " << latency.first << " ns per load ("
             << latency.second << "), multiply and add chain " << core.first
-            << " ns per step (" << core.second << ")"
+            << " ns per step (" << core.second
+            << ")"
+            // (the loops' results are used, so that none is left out)
             << (position == ~0u || x < 0 ? " " : "") << std::endl;
 }
